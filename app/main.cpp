@@ -179,6 +179,9 @@ int cmd_check(const Args& a) {
       std::cout << "adaptive: 6 (dopri5) or 13 (rkf78) calls per accepted step; the step count depends on the "
                    "tolerances\n";
   }
+  // The same rule as `run`: a step that run would refuse is an input error here too (after the report above).
+  std::cout.flush();
+  require_stable_step(c, m);
   return 0;
 }
 

@@ -25,7 +25,7 @@ constexpr long kMaxFrequencies = 1000000;  ///< a guard against a mistyped step
 
 const char* kUsage =
     "usage: trackdyn receptance CASE --x X [--rail 0|1|both] [--f F0:F1:DF] [-o OUT.h5] [--set KEY=VALUE ...]\n"
-    "  X: position on the rail (\"24.3 m\", or metres); F0:F1:DF: frequencies in Hz (units allowed, e.g.\n"
+    "  X: position on the rail with its unit (\"24.3 m\"); F0:F1:DF: frequencies in Hz (units allowed, e.g.\n"
     "  \"20:2 kHz:1\"), default 20:2000:1; both rails are excited in phase unless --rail names one.\n";
 
 struct Options {
@@ -33,7 +33,8 @@ struct Options {
   std::vector<std::string> sets;
 };
 
-/// The value of --x: one argument ("24.3 m", "24.3m", "24.3"), or a number and a separate unit ("24.3" "m").
+/// The value of --x: one argument ("24.3 m", "24.3m"), or a number and a separate unit ("24.3" "m"); a bare
+/// number is an error, as in a case file.
 double parse_x(const std::string& text) {
   try {
     return units::parse_quantity(text, units::kLength);
@@ -51,7 +52,9 @@ std::vector<double> parse_frequencies(const std::string& text) {
   const std::string parts[3] = {text.substr(0, c1), text.substr(c1 + 1, c2 - c1 - 1), text.substr(c2 + 1)};
   for (int k = 0; k < 3; ++k) {
     try {
-      v[k] = units::parse_quantity(parts[k], units::kFrequency);
+      // F0:F1:DF is defined in Hz, so a bare number there is unambiguous; a unit may still be given.
+      const bool bare = parts[k].find_first_not_of("0123456789.eE+- ") == std::string::npos;
+      v[k] = units::parse_quantity(bare ? parts[k] + " Hz" : parts[k], units::kFrequency);
     } catch (const units::UnitError& e) {
       throw InputError("--f: \"" + text + "\": " + e.what());
     }

@@ -4,7 +4,7 @@
 # (bench/rhs_bench, JSON in out/bench/), then `trackdyn run` on the default case and on the 120-bay benchmark
 # case under /usr/bin/time -v, and prints per case: RHS calls/s and µs per rk4 step (Google Benchmark, CPU
 # time), wall and CPU seconds of the run, µs of CPU per step of the whole run (statics and output included),
-# max RSS and output size. Extra arguments are passed to every `trackdyn run` (e.g. --set simulation.end=30).
+# max RSS and output size. Extra arguments are passed to every `trackdyn run` (e.g. --set simulation.end="30 m").
 # Run it on an otherwise idle machine: wall times on a shared one measure the other jobs too.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

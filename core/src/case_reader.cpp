@@ -13,6 +13,7 @@
 
 #include "trackdyn/core/case_override.hpp"
 #include "trackdyn/core/units.hpp"
+#include "trackdyn/modes/rail_profiles.hpp"
 
 namespace trackdyn::core {
 namespace {
@@ -89,7 +90,13 @@ std::string value_text(const toml::node& n) {
 // ---------------------------------------------------------------------------------------------------------------
 // Loading: files, includes (SPEC §4), train vehicle includes.
 
+// A folder opens as an empty stream on Linux, so it is refused here rather than read as an empty case.
 std::string read_text(const std::string& path, bool& ok) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    ok = false;
+    return {};
+  }
   std::ifstream in(path, std::ios::binary);
   ok = static_cast<bool>(in);
   std::ostringstream os;
@@ -147,7 +154,11 @@ struct Loader {
     bool ok = false;
     std::string text = read_text(path, ok);
     if (!ok) {
-      problems.add(&at, key, "cannot read the included file " + in_quotes(path));
+      std::error_code ec;
+      problems.add(&at, key,
+                   (fs::is_directory(path, ec) ? "expected a file, got the folder "
+                                               : "cannot read the included file ") +
+                       in_quotes(path));
       return std::nullopt;
     }
     includes.push_back(SourceFile{path, text});
@@ -241,14 +252,18 @@ class Tab {
     return t_ ? t_->get(key) : nullptr;
   }
   void problem(const std::string& key, std::string message);
-  void missing(const std::string& key);
+  /// Reports `key` as missing; `what` says what it must hold.
+  void missing(const std::string& key, const std::string& what = "");
+  /// Whether a problem was already reported for `key` (follow-on range checks stay quiet).
+  bool reported(const std::string& key) const { return bad_.count(key) != 0; }
 
-  // A quantity: a number (SI) or a string with a unit. Reports and returns nullopt on a bad value.
+  // A quantity: a string with a unit (a plain number only when `d` is dimensionless). Reports and returns
+  // nullopt on a bad value.
   std::optional<double> quantity_opt(const std::string& key, Dimension d,
                                      const char* word = nullptr);
   double quantity(const std::string& key, Dimension d, double def) {
     const std::optional<double> v = quantity_opt(key, d);
-    if (!v && !has(key)) put(key, def);
+    if (!v && !has(key)) put(key, def, d);
     return v.value_or(def);
   }
   double quantity_req(const std::string& key, Dimension d) {
@@ -305,7 +320,14 @@ class Tab {
     check(v >= 0.0, key, ">= 0", v, d);
   }
 
-  void put(const std::string& key, double v) { out_->insert_or_assign(key, v); }
+  // The resolved case holds SI values as quantities with their SI unit ("55.5 m/s"), exact by
+  // format_quantity's round trip, so that it reads back under the same strict rules.
+  void put(const std::string& key, double v, Dimension d) {
+    if (d == units::kDimensionless)
+      out_->insert_or_assign(key, v);
+    else
+      out_->insert_or_assign(key, units::format_quantity(v, d));
+  }
   void put_string(const std::string& key, const std::string& v) { out_->insert_or_assign(key, v); }
 
   /// Reports every key of the table that was not read.
@@ -331,20 +353,29 @@ void Tab::problem(const std::string& key, std::string message) {
   r_.problems.add(n ? n : where_, path(key), std::move(message));
 }
 
-void Tab::missing(const std::string& key) {
-  r_.problems.add(where_, path(key), "missing (required)");
+// A missing key cannot come from an override; a table rebuilt by an include merge has no source of its own, so
+// such a table's problems go to the case file itself.
+void Tab::missing(const std::string& key, const std::string& what) {
+  const std::string message = what.empty() ? "missing (required)" : "missing (required): " + what;
+  const toml::source_region& src = where_->source();
+  if (src.path && !src.path->empty() && *src.path != kOverrideSource)
+    r_.problems.add(where_, path(key), message);
+  else
+    r_.problems.add(nullptr, path(key), message);
 }
 
 std::optional<double> Tab::quantity_opt(const std::string& key, Dimension d, const char* word) {
   const toml::node* n = node(key);
   if (n == nullptr) return std::nullopt;
   double v = 0.0;
-  if (const auto* i = n->as_integer()) {
-    v = static_cast<double>(i->get());
-  } else if (const auto* f = n->as_floating_point()) {
-    v = f->get();
+  if (n->is_number()) {
+    v = n->value<double>().value();
     if (!std::isfinite(v)) {
       problem(key, "expected a finite number, got " + units::format_number(v));
+      return std::nullopt;
+    }
+    if (d != units::kDimensionless) {
+      problem(key, units::no_unit_message(value_text(*n), d));
       return std::nullopt;
     }
   } else if (const auto* s = n->as_string()) {
@@ -359,12 +390,13 @@ std::optional<double> Tab::quantity_opt(const std::string& key, Dimension d, con
       return std::nullopt;
     }
   } else {
-    problem(key, "expected " + units::describe(d) + " (a number or a string with a unit)" +
+    problem(key, "expected " + units::describe(d) +
+                     (d == units::kDimensionless ? " (a number)" : " (a string with a unit)") +
                      (word ? std::string(" or ") + in_quotes(word) : std::string()) + ", got " +
                      type_name(*n));
     return std::nullopt;
   }
-  put(key, v);
+  put(key, v, d);
   return v;
 }
 
@@ -475,6 +507,17 @@ DampingSettings read_damping(Tab& t, const DampingSettings& def) {
   return d;
 }
 
+/// The fastest a wheel has run on a rail is 574.8 km/h (TGV V150, 2007); above 1000 km/h a speed is a typo
+/// (a unit slip such as "m/s" for "km/h" stays below it, "1e308 km/h" does not).
+constexpr double kMaxSpeed = 1000.0 / 3.6;
+/// Voids under hanging sleepers are millimetres (the bundled studies use 0.5-4 mm); 50 mm is far beyond any rail
+/// deflection, so a deeper gap is a missing support or a unit slip, not a void.
+constexpr double kMaxVoidGap = 0.05;
+
+void void_gap_range(Tab& t, const std::string& key, double gap) {
+  t.check(gap >= 0.0 && gap <= kMaxVoidGap, key, "in [0, " + format_number(kMaxVoidGap) + "]", gap, kLength);
+}
+
 SimulationSettings read_simulation(Tab t) {
   SimulationSettings s;
   s.analysis = t.choice("analysis", {Analysis::dynamic, Analysis::static_}, Analysis::dynamic);
@@ -485,6 +528,9 @@ SimulationSettings read_simulation(Tab t) {
     s.speed = t.quantity("speed", kVelocity, 0.0);
     t.nonnegative("speed", s.speed, kVelocity);
   }
+  if (s.speed > kMaxSpeed && !t.reported("speed"))
+    t.problem("speed", "expected at most 1000 km/h (the wheel-rail record is 574.8 km/h), got " +
+                           short_number(s.speed * 3.6) + " km/h");
   s.integrator = t.choice("integrator", {Integrator::rk4, Integrator::dopri5, Integrator::rkf78},
                           Integrator::rk4);
   s.time_step = t.quantity("time_step", kTime, s.time_step);
@@ -511,9 +557,11 @@ SimulationSettings read_simulation(Tab t) {
   s.end = t.quantity_opt("end", kLength, "auto");
   if (!t.has("start")) t.put_string("start", "auto");
   if (!t.has("end")) t.put_string("end", "auto");
-  if (s.start && s.end && *s.end < *s.start)
-    t.problem("end", "expected end >= start (" + format_number(*s.start) + " m), got " +
-                         format_number(*s.end));
+  // A dynamic run needs a distance to travel; a static analysis may take a single load position.
+  if (s.start && s.end &&
+      (s.analysis == Analysis::dynamic ? *s.end <= *s.start : *s.end < *s.start))
+    t.problem("end", std::string("expected end ") + (s.analysis == Analysis::dynamic ? ">" : ">=") +
+                         " start (" + format_number(*s.start) + " m), got " + format_number(*s.end) + " m");
   s.static_step = t.quantity("static_step", kLength, s.static_step);
   t.positive("static_step", s.static_step, kLength);
   s.gravity = t.boolean("gravity", s.gravity);
@@ -526,7 +574,15 @@ SimulationSettings read_simulation(Tab t) {
 RailSettings read_rail(Tab t) {
   RailSettings r;
   r.profile = t.string("profile", r.profile);
-  if (r.profile.empty()) t.problem("profile", "expected a profile name, got \"\"");
+  if (r.profile.empty()) {
+    t.problem("profile", "expected a profile name, got \"\"");
+  } else {
+    try {
+      (void)modes::rail_profile(r.profile);
+    } catch (const InputError& e) {
+      t.problem("profile", e.problems().front().message);
+    }
+  }
   r.theory = t.choice("theory", {BeamTheory::timoshenko, BeamTheory::euler_bernoulli},
                       BeamTheory::timoshenko);
   const std::pair<const char*, std::optional<double> RailSettings::*> kProps[] = {
@@ -579,7 +635,7 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
           kDimensionless);
   s.damping = read_damping(t, def.damping);
   const long long bed = t.integer("bed_points", def.bed_points);
-  if (bed < 1 || bed > 10000)
+  if (!t.reported("bed_points") && (bed < 1 || bed > 10000))
     t.problem("bed_points", "expected an integer in 1..10000, got " + std::to_string(bed));
   s.bed_points = static_cast<int>(std::clamp<long long>(bed, 1, 10000));
   s.support = t.choice("support", {SupportKind::uniform, SupportKind::rail_seats}, def.support);
@@ -602,8 +658,8 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
         roll.value_or(inherit_rigid ? def.roll_inertia : s.mass * s.length * s.length / 12.0);
     t.positive("mass", s.mass, kMass);
     t.positive("roll_inertia", s.roll_inertia, kInertia);
-    t.put("mass", s.mass);
-    t.put("roll_inertia", s.roll_inertia);
+    t.put("mass", s.mass, kMass);
+    t.put("roll_inertia", s.roll_inertia, kInertia);
   }
   t.finish();
   return s;
@@ -641,7 +697,7 @@ struct CaseReader {
   void read_sections(Tab& root) {
     std::set<std::string> names;
     if (!root.has("section"))
-      root.problem("section", "missing (required): at least one [[section]]");
+      root.missing("section", "at least one [[section]]");
     root.each("section", [&](Tab& t, std::size_t) {
       Section s;
       s.name = t.string_req("name");
@@ -660,7 +716,7 @@ struct CaseReader {
     const long long n = t.integer("sleepers", 0);
     if (!t.has("sleepers"))
       t.missing("sleepers");
-    else if (n < 1 || n > 100000)
+    else if (!t.reported("sleepers") && (n < 1 || n > 100000))
       t.problem("sleepers", "expected an integer in 1..100000, got " + std::to_string(n));
     s.sleepers = static_cast<int>(std::clamp<long long>(n, 0, 100000));
     s.spacing = t.quantity_req("spacing", kLength);
@@ -785,16 +841,16 @@ struct CaseReader {
       if (!single && !ramp) t.missing("gap");
       if (single) {
         v.gap_from = v.gap_to = t.quantity_opt("gap", kLength).value_or(0.0);
-        t.nonnegative("gap", v.gap_from, kLength);
+        void_gap_range(t, "gap", v.gap_from);
         t.out()->erase("gap");
       } else if (ramp) {
         v.gap_from = t.quantity_req("gap_from", kLength);
         v.gap_to = t.quantity_req("gap_to", kLength);
-        t.nonnegative("gap_from", v.gap_from, kLength);
-        t.nonnegative("gap_to", v.gap_to, kLength);
+        void_gap_range(t, "gap_from", v.gap_from);
+        void_gap_range(t, "gap_to", v.gap_to);
       }
-      t.put("gap_from", v.gap_from);
-      t.put("gap_to", v.gap_to);
+      t.put("gap_from", v.gap_from, kLength);
+      t.put("gap_to", v.gap_to, kLength);
       v.reference = t.choice("gap_reference", {GapReference::self_weight, GapReference::weightless},
                              GapReference::self_weight);
       for (int s : v.sleepers) {
@@ -848,7 +904,7 @@ struct CaseReader {
           p.x = 0.5 * (x[static_cast<std::size_t>(b - 1)] + x[static_cast<std::size_t>(b)]);
         t.out()->erase("bay");
       }
-      t.put("x", p.x);
+      t.put("x", p.x, kLength);
       t.finish();
       c.probes.push_back(std::move(p));
     });
@@ -1117,10 +1173,10 @@ struct CaseReader {
             if (e.is_string())
               *ends[k] = parse_quantity(e.as_string()->get(), kLength);
             else if (e.is_number())
-              *ends[k] = e.value<double>().value();
+              throw UnitError(no_unit_message(value_text(e), kLength));
             else
               throw UnitError("expected a length or \"auto\", got " + type_name(e));
-            out.replace(out.begin() + static_cast<std::ptrdiff_t>(k), **ends[k]);
+            out.replace(out.begin() + static_cast<std::ptrdiff_t>(k), format_quantity(**ends[k], kLength));
           } catch (const UnitError& err) {
             problems.add(&e, t.path("window"), err.what());
           }
@@ -1233,10 +1289,15 @@ struct CaseReader {
     read_sections(t);
     const std::vector<double> x = sleeper_positions(c.track, c.sections);
     const double length = rail_length(c.track, c.sections);
-    for (std::size_t k = 0; k < c.sections.size(); ++k) {
-      const SleeperSettings& s = sleeper_of(c, k);
+    // Once per sleeper table in use: the shared [sleeper], and each section's own.
+    const bool shared_used =
+        std::any_of(c.sections.begin(), c.sections.end(), [](const Section& s) { return !s.sleeper; });
+    for (std::size_t k = 0; k <= c.sections.size(); ++k) {
+      const bool shared = k == c.sections.size();
+      if (shared ? !shared_used : !c.sections[k].sleeper) continue;
+      const SleeperSettings& s = shared ? c.sleeper : *c.sections[k].sleeper;
       if (s.length <= c.track.rail_distance)
-        problems.add(&root, "sleeper.length",
+        problems.add(&root, shared ? "sleeper.length" : "section." + c.sections[k].name + ".sleeper.length",
                      "the sleeper (" + format_number(s.length) +
                          " m) must be longer than track.rail_distance (" +
                          format_number(c.track.rail_distance) + " m)");
@@ -1248,7 +1309,7 @@ struct CaseReader {
     const bool train = t.has("train");
     if (single && train) t.problem("train", "give [vehicle] or [train], not both");
     if (!single && !train)
-      problems.add(&root, "vehicle", "missing (required): a [vehicle] or a [[train.vehicle]]");
+      t.missing("vehicle", "a [vehicle] or a [[train.vehicle]]");
     if (single) {
       Tab vt = t.sub("vehicle");
       c.vehicles.push_back(read_vehicle(vt, false));
@@ -1292,8 +1353,12 @@ Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool 
   } else {
     bool ok = false;
     text = read_text(in.name, ok);
-    if (!ok)
-      throw InputError(std::vector<InputProblem>{{in.name, 0, 0, "", "cannot read the case file"}});
+    if (!ok) {
+      std::error_code ec;
+      throw InputError(std::vector<InputProblem>{
+          {in.name, 0, 0, "",
+           fs::is_directory(in.name, ec) ? "expected a case file, got a folder" : "cannot read the case file"}});
+    }
     c.path = in.name;
   }
   c.source_text = text;

@@ -382,16 +382,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   const bool progress = options.progress && isatty(fileno(stderr));
 
   // Input the model reveals, checked before any file is written.
-  if (c.simulation.analysis == Analysis::dynamic) {
-    if (c.simulation.integrator == Integrator::rk4) {
-      const StabilityEstimate est = estimate_stability(m, c.simulation.time_step);
-      if (est.h_rho > kRk4StabilityLimit)
-        throw InputError({{c.path, 0, 0, "simulation.time_step",
-                           "rk4 step too large: h*rho = " + std::to_string(est.h_rho) + " > " +
-                               std::to_string(kRk4StabilityLimit) + " (" + est.source + "); use at most " +
-                               std::to_string(kRk4StabilityLimit / est.rho * 1e6) + " us"}});
-    }
-  }
+  require_stable_step(c, m);
 
   std::unique_ptr<H5Writer> h5;
   if (!options.output.empty()) {

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <vector>
 
+#include "trackdyn/core/units.hpp"
 #include "trackdyn/vehicle/statics.hpp"
 
 namespace trackdyn::core {
@@ -52,6 +55,25 @@ StabilityEstimate estimate_stability(const Model& m, double h) {
   e.h_rho = h * e.rho;
   e.h_omega = h * e.omega_max;
   return e;
+}
+
+namespace {
+std::string three_digits(double v) {
+  std::ostringstream os;
+  os << std::setprecision(3) << v;
+  return os.str();
+}
+}  // namespace
+
+void require_stable_step(const Case& c, const Model& m) {
+  if (c.simulation.analysis != Analysis::dynamic || c.simulation.integrator != Integrator::rk4) return;
+  const StabilityEstimate est = estimate_stability(m, c.simulation.time_step);
+  if (est.h_rho <= kRk4StabilityLimit) return;
+  const double h_max = kRk4StabilityLimit / est.rho;
+  throw InputError({{c.path, 0, 0, "simulation.time_step",
+                     "rk4 step too large: h*rho = " + three_digits(est.h_rho) + " > " +
+                         units::format_number(kRk4StabilityLimit) + " (set by the " + est.source +
+                         "); use at most " + units::format_number(std::floor(h_max * 1e8) / 100) + " us"}});
 }
 
 }  // namespace trackdyn::core

@@ -253,7 +253,12 @@ double parse_quantity(std::string_view text, Dimension expected) {
                     "\" (not a number with a unit)");
   const std::string_view unit_text =
       trim(std::string_view(res.ptr, static_cast<std::size_t>(last - res.ptr)));
-  if (unit_text.empty()) return value;  // a plain number is SI (for an angle: rad)
+  if (unit_text.empty()) {
+    // Only dimensionless quantities may be written without a unit: a bare "100" for a speed is more often
+    // meant as km/h than as m/s, so guessing SI would be silently wrong.
+    if (expected == kDimensionless) return value;
+    throw UnitError(no_unit_message(s, expected));
+  }
   Factor f;
   try {
     f = parse_factor(unit_text);
@@ -275,31 +280,37 @@ struct Named {
   Dimension dim;
   std::string_view symbol;
   std::string_view name;
+  std::string_view example;  ///< the unit a railway engineer would write, for "such as" hints
 };
 constexpr std::array<Named, 17> kNamed{{
-    {kDimensionless, "", "a dimensionless number"},
-    {kAngle, "rad", "an angle"},
-    {kMass, "kg", "a mass"},
-    {kLength, "m", "a length"},
-    {kTime, "s", "a time"},
-    {kFrequency, "Hz", "a frequency"},
-    {kVelocity, "m/s", "a velocity"},
-    {kAcceleration, "m/s^2", "an acceleration"},
-    {kForce, "N", "a force"},
-    {kStiffness, "N/m", "a stiffness"},
-    {kDamping, "N s/m", "a damping"},
-    {kHertzConstant, "N/m^1.5", "a Hertz constant"},
-    {kInertia, "kg m^2", "a moment of inertia"},
-    {kPressure, "Pa", "a pressure"},
-    {kDensity, "kg/m^3", "a density"},
-    {kArea, "m^2", "an area"},
-    {kSecondMoment, "m^4", "a second moment of area"},
+    {kDimensionless, "", "a dimensionless number", ""},
+    {kAngle, "rad", "an angle", "deg"},
+    {kMass, "kg", "a mass", "t"},
+    {kLength, "m", "a length", "m"},
+    {kTime, "s", "a time", "s"},
+    {kFrequency, "Hz", "a frequency", "Hz"},
+    {kVelocity, "m/s", "a velocity", "km/h"},
+    {kAcceleration, "m/s^2", "an acceleration", "m/s^2"},
+    {kForce, "N", "a force", "kN"},
+    {kStiffness, "N/m", "a stiffness", "kN/mm"},
+    {kDamping, "N s/m", "a damping", "kNs/m"},
+    {kHertzConstant, "N/m^1.5", "a Hertz constant", "N/m^1.5"},
+    {kInertia, "kg m^2", "a moment of inertia", "kg m^2"},
+    {kPressure, "Pa", "a pressure", "GPa"},
+    {kDensity, "kg/m^3", "a density", "kg/m^3"},
+    {kArea, "m^2", "an area", "m^2"},
+    {kSecondMoment, "m^4", "a second moment of area", "m^4"},
 }};
+
+const Named* named(Dimension d) {
+  for (const Named& n : kNamed)
+    if (n.dim == d) return &n;
+  return nullptr;
+}
 }  // namespace
 
 std::string si_symbol(Dimension d) {
-  for (const Named& n : kNamed)
-    if (n.dim == d) return std::string(n.symbol);
+  if (const Named* n = named(d)) return std::string(n->symbol);
   std::string out;
   auto add = [&out](std::string_view sym, int twice) {
     if (twice == 0) return;
@@ -315,11 +326,20 @@ std::string si_symbol(Dimension d) {
 }
 
 std::string describe(Dimension d) {
-  for (const Named& n : kNamed)
-    if (n.dim == d)
-      return d == kDimensionless ? std::string(n.name)
-                                 : std::string(n.name) + " [" + std::string(n.symbol) + "]";
+  if (const Named* n = named(d))
+    return d == kDimensionless ? std::string(n->name)
+                               : std::string(n->name) + " [" + std::string(n->symbol) + "]";
   return "a quantity [" + si_symbol(d) + "]";
+}
+
+std::string no_unit_message(std::string_view number, Dimension d) {
+  const Named* n = named(d);
+  const std::string unit = n ? std::string(n->example) : si_symbol(d);
+  const std::string what = n ? std::string(n->name) : "a quantity [" + si_symbol(d) + "]";
+  std::string m = std::string(number) + " has no unit; expected " + what + " such as \"" + std::string(number) +
+                  " " + unit + "\"";
+  if (n && n->example != n->symbol) m += " or \"" + std::string(number) + " " + std::string(n->symbol) + "\"";
+  return m;
 }
 
 std::string format_quantity(double si, Dimension d) {

@@ -74,12 +74,12 @@ TEST_CASE("override: none deletes a table, a missing table is created", "[unit][
   REQUIRE(sleeper.sections[1].sleeper);
   CHECK(near(sleeper.sections[1].sleeper->length, 2.8));
   CHECK(near(sleeper.sections[1].sleeper->density, 2500.0));  // the rest inherited from [sleeper]
-  const Case track = read_case_string(kTwoSections, "o.toml", {"track.overhang=0.5"});
+  const Case track = read_case_string(kTwoSections, "o.toml", {"track.overhang=\"0.5 m\""});
   CHECK(near(track.track.overhang, 0.5));
 }
 
 TEST_CASE("override: a path that matches nothing is an error naming it", "[unit][case][input]") {
-  CHECK_THAT(read_error(kTwoSections, {"section.viaduct.pad.stiffness=1e8"}),
+  CHECK_THAT(read_error(kTwoSections, {"section.viaduct.pad.stiffness=\"100 kN/mm\""}),
              Contains("section.viaduct.pad.stiffness: matches nothing in the case"));
   CHECK_THAT(read_error(kTwoSections, {"section.embankment.usp=none"}),
              Contains("section.embankment.usp: matches nothing to delete"));
@@ -90,7 +90,7 @@ TEST_CASE("override: a path that matches nothing is an error naming it", "[unit]
   CHECK_THAT(read_error(kTwoSections, {"no-equals-sign"}), Contains("must read KEY=VALUE"));
   // The same validation as in the file.
   CHECK_THAT(
-      read_error(kTwoSections, {"section.bridge.pad.stiffness=-1e8"}),
+      read_error(kTwoSections, {"section.bridge.pad.stiffness=\"-1e8 N/m\""}),
       Contains("section.bridge.pad.stiffness: expected > 0 N/m, got -1e+08 (set by an override)"));
 }
 

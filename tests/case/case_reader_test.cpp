@@ -130,7 +130,7 @@ TEST_CASE("case: the bundled cases/transition.toml reads cleanly", "[unit][case]
 TEST_CASE("case: the resolved TOML reads back to the same case", "[unit][case]") {
   const Case c = read_case(source_dir() + "/cases/transition.toml");
   const Case r = read_case_string(c.resolved_source, "resolved.toml");
-  CHECK(r.resolved_source == c.resolved_source);  // a fixed point: defaults filled, SI numbers
+  CHECK(r.resolved_source == c.resolved_source);  // a fixed point: defaults filled, SI quantities with units
   CHECK(r.simulation.speed == c.simulation.speed);
   CHECK(r.sections[1].usp->stiffness == c.sections[1].usp->stiffness);
   CHECK(r.vehicles[0].wheelset->radius == c.vehicles[0].wheelset->radius);
@@ -138,7 +138,7 @@ TEST_CASE("case: the resolved TOML reads back to the same case", "[unit][case]")
   CHECK(r.probes[0].x == c.probes[0].x);
   CHECK(r.sleeper.mass == c.sleeper.mass);
   CHECK(c.resolved_source.find("include") == std::string::npos);
-  CHECK(c.resolved_source.find("end_clearance = 6") != std::string::npos);
+  CHECK(c.resolved_source.find("end_clearance = '6 m'") != std::string::npos);
 }
 
 TEST_CASE("case: units in the file convert, wrong units are located", "[unit][case][input]") {
@@ -150,22 +150,22 @@ TEST_CASE("case: units in the file convert, wrong units are located", "[unit][ca
 }
 
 TEST_CASE("case: unknown keys are errors with file and line", "[unit][case][input]") {
-  const std::string text = std::string(kMinimalCase) + "[track]\noverhang = 0.3\nover_hang = 0.4\n";
+  const std::string text = std::string(kMinimalCase) + "[track]\noverhang = \"0.3 m\"\nover_hang = 0.4\n";
   CHECK_THAT(read_error(text), Contains("x.toml:17:1: track.over_hang: unknown key"));
   const std::string in_section = R"(
 [simulation]
-speed = 50
+speed = "50 km/h"
 [[section]]
 name = "a"
 sleepers = 10
-spacing = 0.6
-pad = { stiffness = 1e8, dampin = 1e4 }
-ballast = { stiffness = 1e8 }
+spacing = "0.6 m"
+pad = { stiffness = "100 kN/mm", dampin = "10 kNs/m" }
+ballast = { stiffness = "100 kN/mm" }
 [vehicle]
 type = "wheelset"
-wheelset = { mass = 1800, radius = 0.46 }
+wheelset = { mass = "1.8 t", radius = "0.46 m" }
 )";
-  CHECK_THAT(read_error(in_section), Contains("x.toml:8:26: section.a.pad.dampin: unknown key"));
+  CHECK_THAT(read_error(in_section), Contains("x.toml:8:34: section.a.pad.dampin: unknown key"));
 }
 
 TEST_CASE("case: all problems are collected and reported at once", "[unit][case][input]") {
@@ -177,7 +177,7 @@ integrator = "rk5"
 name = "a"
 sleepers = 0
 spacing = "0 m"
-pad = { stiffness = -1e8 }
+pad = { stiffness = "-1e8 N/m" }
 ballast = { damping = "5 kN" }
 [[void]]
 sleepers = "9..12"
@@ -208,7 +208,7 @@ colour = "red"
     CHECK_THAT(
         m, Contains(
                "void[1].sleepers: sleeper 9 does not exist"));  // sleepers = 0: the track has none
-    CHECK_THAT(m, Contains("void[1].gap: expected >= 0 m, got -0.001"));
+    CHECK_THAT(m, Contains("void[1].gap: expected in [0, 0.05] m, got -0.001"));
     CHECK_THAT(m, Contains("vehicle.wheelset.radius: missing (required)"));
     CHECK_THAT(m, Contains("all.toml:17:1: vehicle.colour: unknown key"));
     CHECK(e.problems().size() == 11);
@@ -243,8 +243,8 @@ TEST_CASE("case: sweep keys and variants come in file order", "[unit][case]") {
   const std::string text = std::string(kMinimalCase) + R"(
 [sweep]
 "simulation.speed" = ["100 km/h", "200 km/h"]
-"section.a.pad.stiffness" = ["50 kN/mm", 1e8]
-"track.overhang" = [0.4]
+"section.a.pad.stiffness" = ["50 kN/mm", "1e8 N/m"]
+"track.overhang" = ["0.4 m"]
 "section.*.ballast.damping" = ["10 kNs/m"]
 
 [[sweep.variant]]
@@ -262,7 +262,7 @@ set = { "section.a.usp" = { stiffness = "100 kN/mm", damping = "10 kNs/m" } }
   CHECK(c.sweep.grid[2].first == "track.overhang");
   CHECK(c.sweep.grid[3].first == "section.*.ballast.damping");
   CHECK(c.sweep.grid[0].second == std::vector<std::string>{"\"100 km/h\"", "\"200 km/h\""});
-  CHECK(c.sweep.grid[1].second[1] == "100000000.0");
+  CHECK(c.sweep.grid[1].second[1] == "\"1e8 N/m\"");
   REQUIRE(c.sweep.variants.size() == 2);
   CHECK(c.sweep.variants[0].name == "soft");
   CHECK(c.sweep.variants[0].set[0].first == "section.a.pad.stiffness");

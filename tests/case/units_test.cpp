@@ -62,8 +62,9 @@ TEST_CASE("units: every example of the brief converts to the hand-computed SI va
   constexpr double kHalfPowerRel = 1e-15;
   CHECK(close(parse_quantity("1 kN/mm^1.5", kHertzConstant), 1e3 / std::pow(1e-3, 1.5),
               kHalfPowerRel));
-  CHECK(converts("   42   ", kStiffness, 42.0));  // plain number = SI, any dimension
-  CHECK(converts("-1e8", kStiffness, -1e8));      // ranges are the reader's business
+  CHECK(converts("   42 N/m  ", kStiffness, 42.0));
+  CHECK(converts("-1e8 N/m", kStiffness, -1e8));  // ranges are the reader's business
+  CHECK(converts("0.25", kDimensionless, 0.25));  // only dimensionless numbers may be bare
 }
 
 TEST_CASE("units: unit-only expressions have the right factor and dimension", "[unit][units]") {

@@ -7,10 +7,10 @@ set_tests_properties(cli_check_transition PROPERTIES
   PASS_REGULAR_EXPRESSION "void at sleeper 58: clearance 1 mm under self-weight")
 # Bad input: exit status 1 with the file, line and key in the message.
 add_test(NAME cli_bad_input_exit_1 COMMAND ${td} check ${PROJECT_SOURCE_DIR}/cases/transition.toml
-         --set section.bridge.pad.stiffness=-1)
+         --set "section.bridge.pad.stiffness=-1 kN/mm")
 set_tests_properties(cli_bad_input_exit_1 PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli_bad_input_message COMMAND ${td} check ${PROJECT_SOURCE_DIR}/cases/transition.toml
-         --set section.bridge.pad.stiffness=-1)
+         --set "section.bridge.pad.stiffness=-1 kN/mm")
 set_tests_properties(cli_bad_input_message PROPERTIES
   PASS_REGULAR_EXPRESSION "section.bridge.pad.stiffness: expected")
 add_test(NAME cli_unknown_command COMMAND ${td} frobnicate x.toml)
@@ -35,3 +35,16 @@ set_tests_properties(cli_receptance_bad_x_unit PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli_check_stiffness COMMAND ${td} check ${PROJECT_SOURCE_DIR}/cases/transition.toml)
 set_tests_properties(cli_check_stiffness PROPERTIES
   PASS_REGULAR_EXPRESSION "bridge: .*static track stiffness [0-9.]+ kN/mm.*\nSleepers:.*Run time: one right-hand side [0-9.]+ us")
+# One step rule for check and run: a step that run refuses is an input error (exit 1) from check too, and run
+# refuses it before writing anything.
+add_test(NAME cli_step_rule_check_and_run COMMAND sh -c
+         "\"$0\" check \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' >/dev/null 2>&1; echo \"check $?\"; \"$0\" run \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' -o \"$2\" 2>&1; echo \"run $?\"; test -e \"$2\" && echo written || echo 'no file'"
+         ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml ${CMAKE_CURRENT_BINARY_DIR}/step_rule.h5)
+set_tests_properties(cli_step_rule_check_and_run PROPERTIES PASS_REGULAR_EXPRESSION
+  "check 1\n.*simulation.time_step: rk4 step too large: h\\*rho = [0-9.]+ > 2.5 \\(set by the [a-z ]+\\). use at most [0-9.]+ us\nrun 1\nno file")
+# A bare number for a dimensional key is an input error naming the key and an example with a unit.
+add_test(NAME cli_bare_number_exit_1 COMMAND sh -c
+         "\"$0\" check \"$1\" --set simulation.speed=100 2>&1; echo \"exit status $?\""
+         ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml)
+set_tests_properties(cli_bare_number_exit_1 PROPERTIES PASS_REGULAR_EXPRESSION
+  "simulation.speed: 100 has no unit; expected a velocity such as \"100 km/h\" or \"100 m/s\" \\(set by an override\\)\nexit status 1")

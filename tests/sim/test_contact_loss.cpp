@@ -36,7 +36,7 @@ double threshold_speed() {
 std::string dip_case(double speed, bool flat = false) {
   std::ostringstream s;
   s.precision(17);
-  s << "title = \"dip\"\n[simulation]\ngravity = false\nspeed = " << speed << "\nstart = \"3 m\"\nend = \"10 m\"\n"
+  s << "title = \"dip\"\n[simulation]\ngravity = false\nspeed = \"" << speed << " m/s\"\nstart = \"3 m\"\nend = \"10 m\"\n"
     << "time_step = \"10 us\"\n"
     << trackdyn::test::kRailTable << "max_frequency = \"1.5 kHz\"\n"
     << "[sleeper]\nmodel = \"rigid\"\nmass = \"270 kg\"\nsupport = \"rail-seats\"\n"
@@ -44,14 +44,14 @@ std::string dip_case(double speed, bool flat = false) {
     << "[[section]]\nname = \"a\"\nsleepers = 22\nspacing = \"0.6 m\"\n"
     << "pad = { stiffness = \"500 kN/mm\", damping = \"50 kNs/m\" }\n"
     << "ballast = { stiffness = \"400 kN/mm\", damping = \"200 kNs/m\" }\n"
-    << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = " << kMass << ", radius = "
-    << (flat ? kFlatRadius : 0.46) << ", load = " << kLoad << " }\n";
+    << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"" << kMass << " kg\", radius = \""
+    << (flat ? kFlatRadius : 0.46) << " m\", load = \"" << kLoad << " N\" }\n";
   if (flat)
-    s << "[[wheel_defect]]\nwheelset = 0\nwheel = \"both\"\nshape = \"flat\"\nrounded = true\nlength = " << kLength
-      << "\ndepth = " << kDepth << "\nangle = " << (kDipStart - 3.0) / kFlatRadius << "\n";
+    s << "[[wheel_defect]]\nwheelset = 0\nwheel = \"both\"\nshape = \"flat\"\nrounded = true\nlength = \"" << kLength
+      << " m\"\ndepth = \"" << kDepth << " m\"\nangle = \"" << (kDipStart - 3.0) / kFlatRadius << " rad\"\n";
   else
-    s << "[[irregularity]]\nrails = \"both\"\nshape = \"cosine\"\nx = " << kDipStart << "\nlength = " << kLength
-      << "\ndepth = " << kDepth << "\n";
+    s << "[[irregularity]]\nrails = \"both\"\nshape = \"cosine\"\nx = \"" << kDipStart << " m\"\nlength = \"" << kLength
+      << " m\"\ndepth = \"" << kDepth << " m\"\n";
   s << "[summary]\nwindow = [\"5 m\", \"10 m\"]\n";
   return s.str();
 }

@@ -60,21 +60,21 @@ constexpr double kBallastRel = 0.02;
 std::string case_text(double speed, bool tensionless, double gap) {
   std::ostringstream s;
   s.precision(17);
-  s << "title = \"moving wheel vs FE\"\n[simulation]\nspeed = " << speed << "\nstart = " << kStart
-    << "\nend = " << kEnd << "\ntime_step = " << kStep << "\n"
+  s << "title = \"moving wheel vs FE\"\n[simulation]\nspeed = \"" << speed << " m/s\"\nstart = \"" << kStart
+    << " m\"\nend = \"" << kEnd << " m\"\ntime_step = \"" << kStep << " s\"\n"
     << trackdyn::test::kRailTable << "damping_ratio = 0\nmax_frequency = \"3 kHz\"\n"
-    << "[sleeper]\nmodel = \"rigid\"\nmass = " << kSleeperMass << "\nsupport = \"rail-seats\"\n"
-    << "[track]\noverhang = " << kOverhang << "\nend_clearance = \"1 m\"\n"
-    << "[[section]]\nname = \"a\"\nsleepers = " << kSleepers << "\nspacing = " << kSpacing << "\n"
-    << "pad = { stiffness = " << kPad << ", damping = " << kPadDamping << " }\n"
-    << "ballast = { stiffness = " << kBallast << ", damping = " << kBallastDamping
-    << ", tensionless = " << (tensionless ? "true" : "false") << " }\n";
+    << "[sleeper]\nmodel = \"rigid\"\nmass = \"" << kSleeperMass << " kg\"\nsupport = \"rail-seats\"\n"
+    << "[track]\noverhang = \"" << kOverhang << " m\"\nend_clearance = \"1 m\"\n"
+    << "[[section]]\nname = \"a\"\nsleepers = " << kSleepers << "\nspacing = \"" << kSpacing << " m\"\n"
+    << "pad = { stiffness = \"" << kPad << " N/m\", damping = \"" << kPadDamping << " N s/m\" }\n"
+    << "ballast = { stiffness = \"" << kBallast << " N/m\", damping = \"" << kBallastDamping
+    << " N s/m\", tensionless = " << (tensionless ? "true" : "false") << " }\n";
   if (gap > 0)
-    s << "[[void]]\nsleepers = " << kHanging << "\ngap = " << gap << "\ngap_reference = \"self-weight\"\n";
-  s << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = " << kWheelsetMass << ", radius = \"0.46 m\", load = "
-    << kLoad << " }\ncontact = { model = \"hertz\", constant = " << kHertz << " }\n"
-    << "[[irregularity]]\nrails = \"both\"\nshape = \"cosine\"\nx = " << kDipX << "\nlength = " << kDipLength
-    << "\ndepth = " << kDipDepth << "\n";
+    s << "[[void]]\nsleepers = " << kHanging << "\ngap = \"" << gap << " m\"\ngap_reference = \"self-weight\"\n";
+  s << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"" << kWheelsetMass << " kg\", radius = \"0.46 m\", load = \""
+    << kLoad << " N\" }\ncontact = { model = \"hertz\", constant = \"" << kHertz << " N/m^1.5\" }\n"
+    << "[[irregularity]]\nrails = \"both\"\nshape = \"cosine\"\nx = \"" << kDipX << " m\"\nlength = \"" << kDipLength
+    << " m\"\ndepth = \"" << kDipDepth << " m\"\n";
   return s.str();
 }
 

@@ -60,11 +60,11 @@ std::string case_text(const Track& t) {
   s.precision(17);
   s << "title = \"receptance\"\n[simulation]\nspeed = \"100 km/h\"\ngravity = true\n"
     << trackdyn::test::kRailTable << "damping_ratio = 0\nmax_frequency = \"3 kHz\"\n"
-    << "[sleeper]\nmodel = \"rigid\"\nmass = " << t.sleeper_mass << "\nsupport = \"rail-seats\"\n"
-    << "[track]\nend_clearance = \"1 m\"\noverhang = " << t.overhang << "\n"
-    << "[[section]]\nname = \"a\"\nsleepers = " << t.sleepers << "\nspacing = " << t.spacing << "\n"
-    << "pad = { stiffness = " << t.pad_k << ", damping = " << t.pad_c << " }\n"
-    << "ballast = { stiffness = " << t.ballast_k << ", damping = " << t.ballast_c << " }\n"
+    << "[sleeper]\nmodel = \"rigid\"\nmass = \"" << t.sleeper_mass << " kg\"\nsupport = \"rail-seats\"\n"
+    << "[track]\nend_clearance = \"1 m\"\noverhang = \"" << t.overhang << " m\"\n"
+    << "[[section]]\nname = \"a\"\nsleepers = " << t.sleepers << "\nspacing = \"" << t.spacing << " m\"\n"
+    << "pad = { stiffness = \"" << t.pad_k << " N/m\", damping = \"" << t.pad_c << " N s/m\" }\n"
+    << "ballast = { stiffness = \"" << t.ballast_k << " N/m\", damping = \"" << t.ballast_c << " N s/m\" }\n"
     << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"1.8 t\", radius = \"0.46 m\" }\n";
   return s.str();
 }
@@ -307,10 +307,10 @@ TEST_CASE("receptance equals the finite-difference linearisation of the time-dom
                            "damping_ratio = 0.01\nmax_frequency = \"1.5 kHz\"\nstatic_correction = false\n"
                            "[sleeper]\nmodel = \"beam\"\nmax_frequency = \"1.5 kHz\"\nbed_points = 4\n"
                            "[track]\nend_clearance = \"1 m\"\n"
-                           "[[section]]\nname = \"a\"\nsleepers = 8\nspacing = 0.6\n"
+                           "[[section]]\nname = \"a\"\nsleepers = 8\nspacing = \"0.6 m\"\n"
                            "pad = { stiffness = \"120 kN/mm\", damping = \"15 kNs/m\" }\n"
                            "ballast = { stiffness = \"180 kN/mm\", damping = \"60 kNs/m\", tensionless = true }\n"
-                           "[[section]]\nname = \"b\"\nsleepers = 8\nspacing = 0.6\n"
+                           "[[section]]\nname = \"b\"\nsleepers = 8\nspacing = \"0.6 m\"\n"
                            "pad = { stiffness = \"120 kN/mm\", damping = \"15 kNs/m\" }\n"
                            "ballast = { stiffness = \"900 kN/mm\", damping = \"60 kNs/m\" }\n"
                            "usp = { stiffness = \"100 kN/mm\", damping = \"10 kNs/m\" }\n"

@@ -36,8 +36,8 @@ std::string case_text(bool static_analysis) {
   std::ostringstream s;
   s.precision(17);
   s << "title = \"static analysis vs slow dynamics\"\n[simulation]\nanalysis = \""
-    << (static_analysis ? "static" : "dynamic") << "\"\nspeed = " << kSpeed << "\nstart = " << kStart
-    << "\nend = " << kEnd << "\nstatic_step = " << kStaticStep << "\ntime_step = " << kStep << "\n"
+    << (static_analysis ? "static" : "dynamic") << "\"\nspeed = \"" << kSpeed << " m/s\"\nstart = \"" << kStart
+    << " m\"\nend = \"" << kEnd << " m\"\nstatic_step = \"" << kStaticStep << " m\"\ntime_step = \"" << kStep << " s\"\n"
     << trackdyn::test::kRailTable << "max_frequency = \"1.5 kHz\"\n"
     << "[sleeper]\nmodel = \"rigid\"\nmass = \"270 kg\"\nsupport = \"rail-seats\"\n"
     << "[track]\nend_clearance = \"1 m\"\n"

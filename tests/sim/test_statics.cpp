@@ -39,16 +39,16 @@ std::string case_text(const TrackCase& t) {
   std::string rail = trackdyn::test::kRailTable;
   rail.replace(rail.find("timoshenko"), 10, t.theory);
   s << "title = \"statics\"\n[simulation]\nanalysis = \"static\"\ngravity = false\n"
-    << "start = " << t.load_x << "\nend = " << t.load_x << "\n"
-    << rail << "max_frequency = " << t.max_frequency << "\nstatic_correction = "
+    << "start = \"" << t.load_x << " m\"\nend = \"" << t.load_x << " m\"\n"
+    << rail << "max_frequency = \"" << t.max_frequency << " Hz\"\nstatic_correction = "
     << (t.static_correction ? "true" : "false") << "\n"
     << "[sleeper]\nmodel = \"rigid\"\nmass = \"270 kg\"\nsupport = \"rail-seats\"\n"
     << "[track]\nend_clearance = \"1 m\"\noverhang = \"0.3 m\"\n"
-    << "[[section]]\nname = \"a\"\nsleepers = " << t.sleepers << "\nspacing = " << t.spacing << "\n"
-    << "pad = { stiffness = " << t.pad << ", damping = \"15 kNs/m\" }\n"
-    << "ballast = { stiffness = " << t.ballast << ", damping = \"60 kNs/m\", tensionless = false }\n"
-    << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"1.8 t\", radius = \"0.46 m\", load = " << t.load
-    << " }\n";
+    << "[[section]]\nname = \"a\"\nsleepers = " << t.sleepers << "\nspacing = \"" << t.spacing << " m\"\n"
+    << "pad = { stiffness = \"" << t.pad << " N/m\", damping = \"15 kNs/m\" }\n"
+    << "ballast = { stiffness = \"" << t.ballast << " N/m\", damping = \"60 kNs/m\", tensionless = false }\n"
+    << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"1.8 t\", radius = \"0.46 m\", load = \"" << t.load
+    << " N\" }\n";
   return s.str();
 }
 

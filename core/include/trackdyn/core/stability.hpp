@@ -4,6 +4,7 @@
 // imaginary and the negative real axis (Hairer & Wanner, Solving ODEs II, §IV.2), so h rho <= 2.5 keeps a margin.
 #include <string>
 
+#include "trackdyn/core/case.hpp"
 #include "trackdyn/core/model.hpp"
 
 namespace trackdyn::core {
@@ -21,5 +22,10 @@ struct StabilityEstimate {
 /// Bounds from: the highest rail and sleeper modes; the interface-node rates (k_u + k_b)/(c_u + c_b); the
 /// contact linearised at the static wheel load on an unsprung half-wheelset; a pad on the sleeper's modal mass.
 StabilityEstimate estimate_stability(const Model& m, double time_step);
+
+/// The one step rule that `check` and `run` share: a fixed rk4 step of a dynamic analysis with h rho above
+/// kRk4StabilityLimit is an input error naming the limiting element and the largest accepted step. Adaptive
+/// integrators choose their own steps and pass.
+void require_stable_step(const Case& c, const Model& m);
 
 }  // namespace trackdyn::core

@@ -1,8 +1,8 @@
 #pragma once
-// Physical quantities with units: the one parser every input path uses (SPEC.md §4, "Every quantity
-// accepts a plain SI number or a string with a unit"). Units follow the SI brochure (BIPM, 9th ed.,
-// 2019): prefixes n u/µ m c k M G on the base symbols, a product written with a space, "*" or by
-// juxtaposition ("kNs"), one solidus "/" after which every factor is in the denominator ("kN s/m" =
+// Physical quantities with units: the one parser every input path uses. Every dimensional quantity is a
+// string with a unit; a plain number is accepted only for dimensionless quantities (docs/case-format.md).
+// Units follow the SI brochure (BIPM, 9th ed., 2019): prefixes n u/µ m c k M G on the base symbols, a
+// product written with a space, "*" or by juxtaposition ("kNs"), one solidus "/" after which every factor is in the denominator ("kN s/m" =
 // kN·s/m, "kg/m^3"), and a power "^p" with p a multiple of 1/2.
 #include <cstdint>
 #include <string>
@@ -13,8 +13,7 @@
 namespace trackdyn::units {
 
 /// A physical dimension as exponents of kg, m, s (stored ×2, so N/m^1.5 is representable) and of
-/// the plane angle (kept separate so that "deg" is accepted only where an angle is expected; a
-/// plain number there means rad).
+/// the plane angle (kept separate so that "deg" is accepted only where an angle is expected).
 struct Dimension {
   std::int8_t mass2 = 0;    ///< 2 × exponent of kg
   std::int8_t length2 = 0;  ///< 2 × exponent of m
@@ -61,10 +60,14 @@ class UnitError : public Error {
 /// Parses a unit expression ("kN/mm", "kg m^2", "N/m^1.5", "km/h"). Throws UnitError.
 Unit parse_unit(std::string_view text);
 
-/// Parses "number" (SI) or "number unit" and returns the SI value. Throws UnitError when the text
-/// is malformed or the unit's dimension differs from `expected` (for kAngle a plain number or
-/// "rad"/"deg" is accepted).
+/// Parses "number unit" and returns the SI value. Throws UnitError when the text is malformed, when
+/// the unit's dimension differs from `expected`, or when the unit is missing and `expected` is not
+/// dimensionless (a plain "number" is accepted only for kDimensionless).
 double parse_quantity(std::string_view text, Dimension expected);
+
+/// The message for a number given without a unit where `d` needs one:
+/// `100 has no unit; expected a velocity such as "100 km/h"`.
+std::string no_unit_message(std::string_view number, Dimension d);
 
 /// The SI symbol of a dimension: "N/m", "N s/m", "kg m^2", "m/s", "" for dimensionless, else "kg^a
 /// m^b s^c".
