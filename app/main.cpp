@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "trackdyn/core/case_keys.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/model_builder.hpp"
@@ -35,6 +36,7 @@ const char* kUsage =
     "  trackdyn modes CASE [--json] [--set KEY=VALUE ...]   rail and sleeper natural frequencies\n"
     "  trackdyn sweep CASE [-o DIR] [--jobs N]              every case of [sweep], in parallel\n"
     "  trackdyn receptance CASE --x X [--rail R] [--f F0:F1:DF] [-o OUT.h5]   track point receptance\n"
+    "  trackdyn keys CASE...                                the case keys these files use (Markdown table)\n"
     "  trackdyn --version\n";
 
 struct Args {
@@ -185,6 +187,17 @@ int cmd_check(const Args& a) {
   return 0;
 }
 
+// The key reference of docs/case-format.md: every key the reader asks for while reading the given files.
+int cmd_keys(int argc, char** argv) {
+  if (argc < 1) throw InputError(std::string("keys: expected one or more case files\n") + kUsage);
+  const std::vector<std::string> files(argv, argv + argc);
+  std::cout << "| key | takes | default | accepted | required |\n|---|---|---|---|---|\n";
+  for (const KeyInfo& k : case_keys(files))
+    std::cout << "| `" << k.key << "` | " << k.type << " | " << (k.default_value.empty() || k.required ? "" : "`" + k.default_value + "`")
+              << " | " << k.range << " | " << (k.required ? "yes" : "") << " |\n";
+  return 0;
+}
+
 int cmd_run(const Args& a) {
   const Case c = read_case(a.case_path, a.sets);
   RunOptions opt;
@@ -223,6 +236,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     // Commands with their own options parse their arguments themselves (commands.hpp).
+    if (argc > 1 && std::strcmp(argv[1], "keys") == 0) return cmd_keys(argc - 2, argv + 2);
     if (argc > 1 && std::strcmp(argv[1], "sweep") == 0) return trackdyn::app::cmd_sweep(argc - 2, argv + 2);
     if (argc > 1 && std::strcmp(argv[1], "receptance") == 0)
       return trackdyn::app::cmd_receptance(argc - 2, argv + 2);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "trackdyn/core/case_keys.hpp"
 #include "trackdyn/core/case_override.hpp"
 #include "trackdyn/core/units.hpp"
 #include "trackdyn/modes/rail_profiles.hpp"
@@ -231,11 +232,30 @@ struct Loader {
 
 struct Reader;
 
+// The catalogue of keys that `case_keys` fills while it reads: each key as the reader asks for it, so the
+// reference (docs/case-format.md) cannot drift from what the reader accepts.
+thread_local std::map<std::string, KeyInfo>* g_catalog = nullptr;
+
 class Tab {
  public:
   Tab(Reader& r, const toml::table* t, std::string prefix, toml::table* out,
       const toml::node* where)
-      : r_(r), t_(t), prefix_(std::move(prefix)), out_(out), where_(where ? where : t) {}
+      : r_(r), t_(t), prefix_(std::move(prefix)), pattern_(prefix_), out_(out), where_(where ? where : t) {}
+
+  /// Records what the reader knows of `key` in the catalogue (when one is being made); empty fields keep
+  /// what an earlier call recorded.
+  void note(const std::string& key, const std::string& type, const std::string& def = "",
+            const std::string& range = "", bool required = false) const {
+    if (g_catalog == nullptr) return;
+    const std::string k = pattern_.empty() ? key : pattern_ + "." + key;
+    KeyInfo& e = (*g_catalog)[k];
+    e.key = k;
+    if (e.type.empty()) e.type = type;  // the most specific caller notes first (choice before string_opt)
+    if (!def.empty()) e.default_value = def;
+    if (!range.empty() && e.range.find(range) == std::string::npos)
+      e.range = e.range.empty() ? range : e.range + "; " + range;
+    e.required = e.required || required;
+  }
 
   bool present() const { return t_ != nullptr; }
   bool has(const std::string& key) const { return t_ && t_->contains(key); }
@@ -262,16 +282,19 @@ class Tab {
   std::optional<double> quantity_opt(const std::string& key, Dimension d,
                                      const char* word = nullptr);
   double quantity(const std::string& key, Dimension d, double def) {
+    note(key, "", units::format_quantity(def, d));
     const std::optional<double> v = quantity_opt(key, d);
     if (!v && !has(key)) put(key, def, d);
     return v.value_or(def);
   }
   double quantity_req(const std::string& key, Dimension d) {
+    note(key, "", "", "", true);
     if (!has(key)) missing(key);
     return quantity_opt(key, d).value_or(0.0);
   }
   std::optional<long long> integer_opt(const std::string& key);
   long long integer(const std::string& key, long long def) {
+    note(key, "", std::to_string(def));
     const std::optional<long long> v = integer_opt(key);
     if (!has(key)) out_->insert_or_assign(key, static_cast<std::int64_t>(def));
     return v.value_or(def);
@@ -279,16 +302,23 @@ class Tab {
   bool boolean(const std::string& key, bool def);
   std::optional<std::string> string_opt(const std::string& key);
   std::string string(const std::string& key, const std::string& def) {
+    note(key, "", in_quotes(def));
     const std::optional<std::string> v = string_opt(key);
     if (!has(key)) out_->insert_or_assign(key, def);
     return v.value_or(def);
   }
   std::string string_req(const std::string& key) {
+    note(key, "", "", "", true);
     if (!has(key)) missing(key);
     return string_opt(key).value_or("");
   }
   template <class E>
   E choice(const std::string& key, std::initializer_list<E> options, E def) {
+    if (g_catalog) {
+      std::string list;
+      for (E e : options) list += (list.empty() ? "" : ", ") + in_quotes(to_string(e));
+      note(key, "one of " + list, in_quotes(to_string(def)));
+    }
     const std::optional<std::string> s = string_opt(key);
     if (!s) {
       if (!has(key)) out_->insert_or_assign(key, std::string(to_string(def)));
@@ -310,8 +340,9 @@ class Tab {
   // Range checks on a value read from `key`: messages "expected > 0 N/m, got -1e+08".
   void check(bool ok, const std::string& key, const std::string& expectation, double v,
              Dimension d) {
-    if (ok || bad_.count(key)) return;
     const std::string sym = units::si_symbol(d);
+    note(key, "", "", expectation + (sym.empty() ? "" : " " + sym));
+    if (ok || bad_.count(key)) return;
     problem(key, "expected " + expectation + (sym.empty() ? "" : " " + sym) + ", got " +
                      units::format_number(v));
   }
@@ -337,6 +368,7 @@ class Tab {
   Reader& r_;
   const toml::table* t_;
   std::string prefix_;
+  std::string pattern_;  ///< the key path with array elements as [] ("section[].pad"), for the catalogue
   toml::table* out_;
   const toml::node* where_;
   std::set<std::string> used_;
@@ -356,6 +388,7 @@ void Tab::problem(const std::string& key, std::string message) {
 // A missing key cannot come from an override; a table rebuilt by an include merge has no source of its own, so
 // such a table's problems go to the case file itself.
 void Tab::missing(const std::string& key, const std::string& what) {
+  note(key, "", "", "", true);
   const std::string message = what.empty() ? "missing (required)" : "missing (required): " + what;
   const toml::source_region& src = where_->source();
   if (src.path && !src.path->empty() && *src.path != kOverrideSource)
@@ -365,6 +398,9 @@ void Tab::missing(const std::string& key, const std::string& what) {
 }
 
 std::optional<double> Tab::quantity_opt(const std::string& key, Dimension d, const char* word) {
+  // A word such as "auto" or "none" is the key's default wherever the reader accepts one.
+  note(key, units::describe(d) + (word ? std::string(" or ") + in_quotes(word) : std::string()),
+       word ? in_quotes(word) : std::string());
   const toml::node* n = node(key);
   if (n == nullptr) return std::nullopt;
   double v = 0.0;
@@ -401,6 +437,7 @@ std::optional<double> Tab::quantity_opt(const std::string& key, Dimension d, con
 }
 
 std::optional<long long> Tab::integer_opt(const std::string& key) {
+  note(key, "an integer");
   const toml::node* n = node(key);
   if (n == nullptr) return std::nullopt;
   if (const auto* i = n->as_integer()) {
@@ -412,6 +449,7 @@ std::optional<long long> Tab::integer_opt(const std::string& key) {
 }
 
 bool Tab::boolean(const std::string& key, bool def) {
+  note(key, "true or false", def ? "true" : "false");
   const toml::node* n = node(key);
   bool v = def;
   if (n != nullptr) {
@@ -425,6 +463,7 @@ bool Tab::boolean(const std::string& key, bool def) {
 }
 
 std::optional<std::string> Tab::string_opt(const std::string& key) {
+  note(key, "a string");
   const toml::node* n = node(key);
   if (n == nullptr) return std::nullopt;
   if (const auto* s = n->as_string()) {
@@ -442,7 +481,9 @@ Tab Tab::sub(const std::string& key) {
     problem(key, "expected a table, got " + type_name(*n));
     n = nullptr;
   }
-  return Tab(r_, n ? n->as_table() : nullptr, path(key), o, n ? n : where_);
+  Tab t(r_, n ? n->as_table() : nullptr, path(key), o, n ? n : where_);
+  t.pattern_ = pattern_.empty() ? key : pattern_ + "." + key;
+  return t;
 }
 
 void Tab::each(const std::string& key, const std::function<void(Tab&, std::size_t)>& f) {
@@ -458,6 +499,7 @@ void Tab::each(const std::string& key, const std::function<void(Tab&, std::size_
     o->push_back(toml::table{});
     Tab t(r_, (*a)[i].as_table(), path(key) + "[" + std::to_string(i + 1) + "]",
           o->back().as_table(), &(*a)[i]);
+    t.pattern_ = (pattern_.empty() ? key : pattern_ + "." + key) + "[]";
     f(t, i);
   }
 }
@@ -528,6 +570,7 @@ SimulationSettings read_simulation(Tab t) {
     s.speed = t.quantity("speed", kVelocity, 0.0);
     t.nonnegative("speed", s.speed, kVelocity);
   }
+  t.note("speed", "", "", "<= 1000 km/h");
   if (s.speed > kMaxSpeed && !t.reported("speed"))
     t.problem("speed", "expected at most 1000 km/h (the wheel-rail record is 574.8 km/h), got " +
                            short_number(s.speed * 3.6) + " km/h");
@@ -573,6 +616,11 @@ SimulationSettings read_simulation(Tab t) {
 
 RailSettings read_rail(Tab t) {
   RailSettings r;
+  if (g_catalog) {
+    std::string names;
+    for (const std::string& n : modes::rail_profile_names()) names += (names.empty() ? "" : ", ") + n;
+    t.note("profile", "a rail profile name", "", "one of " + names + " (or an alias such as UIC60)");
+  }
   r.profile = t.string("profile", r.profile);
   if (r.profile.empty()) {
     t.problem("profile", "expected a profile name, got \"\"");
@@ -635,6 +683,7 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
           kDimensionless);
   s.damping = read_damping(t, def.damping);
   const long long bed = t.integer("bed_points", def.bed_points);
+  t.note("bed_points", "", "", "1..10000");
   if (!t.reported("bed_points") && (bed < 1 || bed > 10000))
     t.problem("bed_points", "expected an integer in 1..10000, got " + std::to_string(bed));
   s.bed_points = static_cast<int>(std::clamp<long long>(bed, 1, 10000));
@@ -684,6 +733,7 @@ struct CaseReader {
   bool sleeper_rigid_given = false;
 
   std::string file_path(Tab& t, const std::string& key) {
+    t.note(key, "a file name (CSV), relative to the case file");
     const toml::node* n = t.node(key);
     std::optional<std::string> rel = t.string_opt(key);
     if (!rel) return "";
@@ -714,6 +764,7 @@ struct CaseReader {
 
   void read_section_body(Tab& t, Section& s) {
     const long long n = t.integer("sleepers", 0);
+    t.note("sleepers", "", "", "1..100000", true);
     if (!t.has("sleepers"))
       t.missing("sleepers");
     else if (!t.reported("sleepers") && (n < 1 || n > 100000))
@@ -773,6 +824,7 @@ struct CaseReader {
 
   // Sleepers of a void: one number, a list, or "a..b" (1-based, SPEC §4).
   std::vector<int> read_sleeper_set(Tab& t, const std::string& key, int ns) {
+    t.note(key, "sleeper numbers (1-based): an integer, a list, or \"a..b\"", "", "", true);
     std::vector<int> out;
     const toml::node* n = t.node(key);
     if (n == nullptr) {
@@ -1062,6 +1114,7 @@ struct CaseReader {
     t.each("suspension", [&](Tab& u, std::size_t) {
       SuspensionSettings s;
       s.name = u.string_opt("name").value_or("");
+      u.note("between", "[\"upper body\", \"lower body or wheelset\"]", "", "", true);
       const toml::node* between = u.node("between");
       const toml::array* arr = between ? between->as_array() : nullptr;
       if (arr == nullptr || arr->size() != 2 || !(*arr)[0].is_string() || !(*arr)[1].is_string()) {
@@ -1087,6 +1140,7 @@ struct CaseReader {
   }
 
   RailSelection rails(Tab& t, const std::string& key) {
+    t.note(key, "0 (left), 1 (right) or \"both\"", "\"both\"");
     const toml::node* n = t.node(key);
     if (n == nullptr) {
       t.put_string(key, "both");
@@ -1158,6 +1212,7 @@ struct CaseReader {
   }
 
   void read_summary(Tab t) {
+    t.note("window", "[start, end], each a length or \"auto\"", "[\"auto\", \"auto\"]", "start < end");
     const toml::node* w = t.node("window");
     toml::array out{std::string("auto"), std::string("auto")};
     if (w != nullptr) {
@@ -1212,6 +1267,9 @@ struct CaseReader {
   // [sweep]: toml++ iterates tables in sorted key order; SPEC §4 wants file order, from the nodes'
   // positions.
   void read_sweep(Tab& root) {
+    root.note("sweep.\"KEY\"", "a non-empty list of values for the case key KEY (a grid axis)");
+    root.note("sweep.variant[].name", "a string", "", "unique", true);
+    root.note("sweep.variant[].set", "a table of KEY = value overrides");
     const toml::node* n = root.node("sweep");
     if (n == nullptr) return;
     const toml::table* t = n->as_table();
@@ -1423,5 +1481,24 @@ Case read_case_string(std::string_view toml, std::string name,
 }
 
 std::string resolved_toml(const Case& c) { return c.resolved_source; }
+
+std::vector<KeyInfo> case_keys(const std::vector<std::string>& paths) {
+  std::map<std::string, KeyInfo> catalog;
+  g_catalog = &catalog;
+  for (const std::string& p : paths) {
+    try {
+      (void)read_case(p);
+    } catch (const InputError&) {
+      // The keys read before the problem are catalogued; the caller reports the file through read_case.
+    } catch (...) {
+      g_catalog = nullptr;
+      throw;
+    }
+  }
+  g_catalog = nullptr;
+  std::vector<KeyInfo> keys;
+  for (auto& [k, v] : catalog) keys.push_back(std::move(v));
+  return keys;
+}
 
 }  // namespace trackdyn::core

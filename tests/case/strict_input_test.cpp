@@ -1,11 +1,13 @@
 // Issue "nothing silently wrong" (findings 1, 8, 10, 11): bare numbers for dimensional keys, folders read as
 // case files, implausible values and wrong or duplicated messages. Each test failed before its fix.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "case_test_support.hpp"
+#include "trackdyn/core/case_keys.hpp"
 #include "trackdyn/core/units.hpp"
 
 using Catch::Matchers::Contains;
@@ -123,4 +125,28 @@ TEST_CASE("case: an include cycle says so, and nothing about overrides", "[input
   CHECK_THAT(message, Contains("include cycle through"));
   CHECK(message.find("set by an override") == std::string::npos);
   fs::remove_all(dir);
+}
+
+TEST_CASE("case keys: the reader's own catalogue gives each key's kind, default, range and need",
+          "[unit][case]") {
+  const fs::path f = fs::temp_directory_path() / "trackdyn_keys_minimal.toml";
+  std::ofstream(f) << kMinimalCase;
+  const std::vector<trackdyn::core::KeyInfo> keys = trackdyn::core::case_keys({f.string()});
+  fs::remove(f);
+  auto find = [&](const std::string& k) -> const trackdyn::core::KeyInfo& {
+    for (const auto& e : keys)
+      if (e.key == k) return e;
+    FAIL("no key " << k);
+    throw;
+  };
+  const auto& pad = find("section[].pad.stiffness");
+  CHECK(pad.type == "a stiffness [N/m]");
+  CHECK(pad.range == "> 0 N/m");
+  CHECK(find("simulation.time_step").default_value == "1e-05 s");
+  CHECK(find("section[].sleepers").required);
+  CHECK(find("section[].sleepers").range == "1..100000");
+  CHECK(find("simulation.integrator").type == "one of \"rk4\", \"dopri5\", \"rkf78\"");
+  CHECK(find("rail.damping_ratio").type == "a dimensionless number");
+  // Array tables are read only when a file has one, so docs/case-format.md is made from every bundled case.
+  CHECK(std::none_of(keys.begin(), keys.end(), [](const auto& e) { return e.key.rfind("void[]", 0) == 0; }));
 }

@@ -48,3 +48,6 @@ add_test(NAME cli_bare_number_exit_1 COMMAND sh -c
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml)
 set_tests_properties(cli_bare_number_exit_1 PROPERTIES PASS_REGULAR_EXPRESSION
   "simulation.speed: 100 has no unit; expected a velocity such as \"100 km/h\" or \"100 m/s\" \\(set by an override\\)\nexit status 1")
+# docs/case-format.md's key table is what the reader asks for today (regenerate with scripts/case_format.sh).
+add_test(NAME docs_case_format_current COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/case_format.sh --check)
+set_tests_properties(docs_case_format_current PROPERTIES ENVIRONMENT "TRACKDYN=$<TARGET_FILE:trackdyn>")
