@@ -38,11 +38,7 @@ if(TRACKDYN_SANITIZE)
   target_link_options(trackdyn_warnings INTERFACE -fsanitize=${TRACKDYN_SANITIZE})
 endif()
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TRACKDYN_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TRACKDYN_GIT_HASH)
-  set(TRACKDYN_GIT_HASH "unknown")
-endif()
+# The git version is taken at build time, not here: core/git_version.cmake (target trackdyn_version).
 
 add_subdirectory(core)       # trackdyn_base (errors, units) and trackdyn_core (simulation)
 add_subdirectory(modes)

@@ -5,7 +5,14 @@
 #   trackdyn_core  state layout, right-hand side, integration, static equilibrium (core/sim.cmake)
 #   trackdyn_sweep the sweep engine: cases of [sweep], child processes, summary table (core/sweep.cmake)
 # Each part's file lists its sources; a part not yet written is skipped.
-configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+# version.cpp is written on every build (git_version.cmake: `git describe --always --dirty`), not at configure time.
+add_custom_target(trackdyn_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/src/version.cpp.in
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/version.cpp -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+  COMMENT "Version from git describe"
+  VERBATIM)
 add_library(trackdyn_base
   src/error.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
@@ -13,6 +20,7 @@ add_library(trackdyn_base
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/units.cpp)
   target_sources(trackdyn_base PRIVATE src/units.cpp)
 endif()
+add_dependencies(trackdyn_base trackdyn_version)
 target_include_directories(trackdyn_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackdyn_base PUBLIC Eigen3::Eigen PRIVATE trackdyn_warnings)
 
