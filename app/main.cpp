@@ -1,4 +1,4 @@
-// trackdyn command line (SPEC §5). Exit status: 0 success, 1 bad input, 2 numerical failure, 3 file I/O.
+// trackdyn command line (SPEC §5). Exit status: app/exit_status.hpp.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "exit_status.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/model_builder.hpp"
@@ -185,6 +186,7 @@ int cmd_check(const Args& a) {
 int cmd_run(const Args& a) {
   const Case c = read_case(a.case_path, a.sets);
   RunOptions opt;
+  // run_case writes OUT.part and renames it to OUT once closed (docs/outputs.md).
   opt.output = a.output.empty() ? default_output(a.case_path) : a.output;
   opt.progress = true;
   opt.stop = &g_stop;
@@ -204,12 +206,17 @@ int cmd_run(const Args& a) {
             << "largest pad force: " << s.max_pad_force / 1e3 << " kN (sleeper " << s.max_pad_force_sleeper
             << ")\nlargest ballast force: " << s.max_ballast_force / 1e3 << " kN (sleeper "
             << s.max_ballast_force_sleeper << ")\n";
-  return s.status == "complete" ? 0 : 2;
+  if (s.status == "complete") return app::kExitSuccess;
+  // The only other status a returning run_case gives: stopped by the signal (a divergence throws).
+  return g_stop.load() != 0 ? app::exit_status_for_signal(g_stop.load()) : app::kExitNumerical;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit (ulimit -f) write() then fails with EFBIG and the run reports a file error (exit 3);
+  // SIGXFSZ's default would end the process without a word. Sweep children inherit the setting through execv.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     if (argc > 1 && (std::strcmp(argv[1], "--version") == 0)) {
       std::cout << "trackdyn " << trackdyn::version_line() << "\n";
@@ -228,17 +235,7 @@ int main(int argc, char** argv) {
     if (a.command == "check") return cmd_check(a);
     if (a.command == "run") return cmd_run(a);
     throw InputError("unknown command '" + a.command + "'\n" + kUsage);
-  } catch (const InputError& e) {
-    std::cerr << "trackdyn: input error:\n" << e.what() << "\n";
-    return 1;
-  } catch (const NumericalError& e) {
-    std::cerr << "trackdyn: numerical failure: " << e.what() << "\n";
-    return 2;
-  } catch (const OutputError& e) {
-    std::cerr << "trackdyn: file error: " << e.what() << "\n";
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "trackdyn: error: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return trackdyn::app::report_current_exception();
   }
 }

@@ -22,6 +22,7 @@
 #endif
 
 #include "commands.hpp"
+#include "exit_status.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/sweep.hpp"
@@ -121,25 +122,29 @@ class World {
   int size() const { return size_; }
 
   /// Every rank's outcomes combined (each case belongs to one rank; the others hold kNotRun and -1).
-  void combine(std::vector<CaseOutcome>& outcomes, int& stopped) const {
+  /// `stop_signal`: the signal that stopped any rank (0 none).
+  void combine(std::vector<CaseOutcome>& outcomes, int& stop_signal) const {
 #if defined(TRACKDYN_HAVE_MPI)
     if (!active_ || size_ == 1) return;
-    std::vector<int> status;
+    // Per case: status, interrupting signal, file error (the other ranks hold 0 for it, so MPI_MAX picks the owner's).
+    std::vector<int> ints;
     std::vector<double> wall;
     for (const CaseOutcome& o : outcomes) {
-      status.push_back(static_cast<int>(o.status));
+      ints.insert(ints.end(), {static_cast<int>(o.status), o.signal, o.file_error ? 1 : 0});
       wall.push_back(o.wall_time);
     }
-    MPI_Allreduce(MPI_IN_PLACE, status.data(), static_cast<int>(status.size()), MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, ints.data(), static_cast<int>(ints.size()), MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     MPI_Allreduce(MPI_IN_PLACE, wall.data(), static_cast<int>(wall.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    MPI_Allreduce(MPI_IN_PLACE, &stopped, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &stop_signal, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      outcomes[i].status = static_cast<CaseStatus>(status[i]);
+      outcomes[i].status = static_cast<CaseStatus>(ints[3 * i]);
+      outcomes[i].signal = ints[3 * i + 1];
+      outcomes[i].file_error = ints[3 * i + 2] != 0;
       outcomes[i].wall_time = wall[i];
     }
 #else
     (void)outcomes;
-    (void)stopped;
+    (void)stop_signal;
 #endif
   }
 
@@ -186,14 +191,16 @@ int run(const SweepArgs& a, const World& world) {
               << " jobs each)" << std::endl;
 
   std::vector<CaseOutcome> outcomes = run_sweep_cases(cases, o);
-  int stopped = g_sweep_stop.load() != 0 ? 1 : 0;
-  world.combine(outcomes, stopped);
+  int stop_signal = g_sweep_stop.load();
+  world.combine(outcomes, stop_signal);
 
   // Rank 0 reads every complete case file; one it cannot read becomes "failed" there.
   std::optional<SummaryTable> table;
   if (world.rank() == 0) table = build_sweep_summary(a.dir, base.sweep, cases, outcomes);
-  int failed = 0, partial = 0, not_run = 0, complete = 0;
+  int failed = 0, partial = 0, not_run = 0, complete = 0, file_errors = 0, case_signal = 0;
   for (const CaseOutcome& out : outcomes) {
+    if (out.file_error) ++file_errors;
+    if (out.status == CaseStatus::kPartial && case_signal == 0) case_signal = out.signal;
     switch (out.status) {
       case CaseStatus::kComplete: ++complete; break;
       case CaseStatus::kFailed: ++failed; break;
@@ -204,10 +211,16 @@ int run(const SweepArgs& a, const World& world) {
   if (world.rank() == 0) {
     write_sweep_summary(a.dir, a.case_path, *table);
     std::cout << "Sweep: " << cases.size() << " cases: " << complete << " complete, " << failed << " failed, "
-              << partial << " partial, " << not_run << " not run" << (stopped ? " (stopped by a signal)" : "")
+              << partial << " partial, " << not_run << " not run" << (stop_signal ? " (stopped by a signal)" : "")
               << "; wrote " << a.dir << "/summary.h5 and " << a.dir << "/summary.csv" << std::endl;
   }
-  return failed + partial + not_run > 0 || stopped ? 2 : 0;
+  // README "Exit status": a signal to the sweep first (it is resumable), then file errors (the disk, not a case),
+  // then any case that failed or was not run, then cases interrupted by a signal sent to them alone.
+  if (stop_signal != 0) return exit_status_for_signal(stop_signal);
+  if (file_errors > 0) return kExitFile;
+  if (failed + not_run > 0) return kExitNumerical;
+  if (partial > 0) return exit_status_for_signal(case_signal != 0 ? case_signal : SIGINT);
+  return kExitSuccess;
 }
 
 }  // namespace
@@ -219,15 +232,8 @@ int cmd_sweep(int argc, char** argv) {
   // Several ranks: an error on one must end all of them (the others wait in a collective step).
   try {
     return run(a, world);
-  } catch (const InputError& e) {
-    std::cerr << "trackdyn: input error (rank " << world.rank() << "):\n" << e.what() << "\n";
-    world.abort(1);
-  } catch (const OutputError& e) {
-    std::cerr << "trackdyn: file error (rank " << world.rank() << "): " << e.what() << "\n";
-    world.abort(3);
-  } catch (const std::exception& e) {
-    std::cerr << "trackdyn: error (rank " << world.rank() << "): " << e.what() << "\n";
-    world.abort(2);
+  } catch (...) {
+    world.abort(report_current_exception(" (rank " + std::to_string(world.rank()) + ")"));
   }
 }
 

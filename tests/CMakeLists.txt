@@ -16,7 +16,7 @@ function(trackdyn_add_test name)
 endfunction()
 
 # One folder per area, mirroring the source tree.
-foreach(area base modes contact vehicle case h5 sim sweep cli python notebooks studies)
+foreach(area base modes contact vehicle case h5 sim sweep cli robust python notebooks studies)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

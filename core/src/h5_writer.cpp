@@ -21,6 +21,13 @@ constexpr std::size_t kChunkBytes = 64 * 1024;
 /// doubles at a fraction of its time.
 constexpr unsigned kDeflateLevel = 4;
 
+/// HDF5 1.10 crashes in its exit-time clean-up (H5F__close_cb from H5_term_library) on a file whose H5Fclose failed,
+/// e.g. a flush on a full disk or past `ulimit -f`: the program reported the file error and then died of SIGSEGV.
+/// Every file here is closed explicitly (Handle, H5Writer), so that clean-up has nothing to do and is switched off;
+/// H5dont_atexit() works only before the library initialises, hence a static initialiser (no HDF5 call precedes
+/// main() in this program).
+[[maybe_unused]] const bool kNoHdf5Atexit = (H5dont_atexit(), true);
+
 /// HDF5 keeps its error stack and its auto-print setting per thread in a thread-safe build, so
 /// every entry point switches the printing off for the calling thread.
 void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }

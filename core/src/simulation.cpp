@@ -7,7 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <memory>
@@ -26,6 +29,31 @@ namespace odeint = boost::numeric::odeint;
 namespace {
 
 constexpr int kSchemaVersion = 1;
+
+/// The file a run writes until it is closed (docs/outputs.md): OUT.part beside OUT, so that OUT never holds an
+/// incomplete file; a path that already ends in ".part" (a sweep's child) is written as given.
+std::string writing_path(const std::string& output) {
+  const std::string suffix = ".part";
+  const bool is_part = output.size() >= suffix.size() &&
+                       output.compare(output.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return is_part ? output : output + suffix;
+}
+
+/// Closes the file and moves it to its final path; rename(2) within one folder is atomic.
+void close_and_publish(H5Writer& h5, const std::string& output) {
+  h5.close();
+  if (h5.path() != output && std::rename(h5.path().c_str(), output.c_str()) != 0)
+    throw OutputError("cannot rename " + h5.path() + " to " + output + ": " + std::strerror(errno));
+}
+
+/// The bytes of a file a case reads, for case_hash; a file that cannot be read hashes as a marker, and the run
+/// itself reports it.
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "\xfe(unreadable)";
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return in.bad() ? "\xfe(unreadable)" : text;
+}
 
 /// Everything stored per sample; one series per SPEC §6 dataset.
 class Recorder {
@@ -357,8 +385,18 @@ std::string fnv1a64_hex(std::string_view text) {
 }
 
 std::string case_hash(const Case& c) {
-  // Each text followed by the byte 0xff, so that ("ab", "c") and ("a", "bc") differ.
-  return fnv1a64_hex(c.resolved_source + '\xff' + version_line() + '\xff');
+  // Each text followed by the byte 0xff, so that ("ab", "c") and ("a", "bc") differ. The resolved source holds the
+  // included files' settings and the tables' paths; the tables' contents are added in a fixed order (sections,
+  // irregularities, wheel defects), so that an edited CSV changes the hash.
+  std::string text = c.resolved_source + '\xff' + version_line() + '\xff';
+  auto add_file = [&text](const std::string& path) { text += path + '\xff' + file_bytes(path) + '\xff'; };
+  for (const Section& s : c.sections)
+    if (s.pad.curve) add_file(*s.pad.curve);
+  for (const Irregularity& r : c.irregularities)
+    if (r.shape == IrregularityShape::profile) add_file(r.file);
+  for (const WheelDefect& d : c.wheel_defects)
+    if (d.shape == WheelDefectShape::profile) add_file(d.file);
+  return fnv1a64_hex(text);
 }
 
 void write_case_header(H5Writer& h5, const Case& c) {
@@ -395,7 +433,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
 
   std::unique_ptr<H5Writer> h5;
   if (!options.output.empty()) {
-    h5 = std::make_unique<H5Writer>(options.output);
+    h5 = std::make_unique<H5Writer>(writing_path(options.output));
     write_case_header(*h5, c);
     h5->write_strings("/vehicle/dof_names", m.vehicle->dof_names());
     h5->write("/sleeper/x", info.sleeper_x, "m");
@@ -521,6 +559,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     if (h5) {
       h5->flush();
       h5->set_attribute("/", "status", "partial");
+      close_and_publish(*h5, options.output);  // complete as a file, marked partial
     }
     throw;
   }
@@ -534,7 +573,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     h5->write("/contact/static_force", static_force, {static_cast<hsize_t>(nw), 2}, "N");
     write_summary(*h5, s, nw);
     h5->set_attribute("/", "status", status);
-    h5->close();
+    close_and_publish(*h5, options.output);
   }
   return s;
 }

@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <sched.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +15,7 @@
 #include <cstring>
 #include <deque>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "trackdyn/core/case_reader.hpp"
@@ -88,8 +91,49 @@ bool reusable(const std::string& file, const std::string& hash, double* wall) {
 struct Child {
   std::size_t case_index = 0;
   pid_t pid = -1;
+  int lock_fd = -1;  ///< the case's lock, held by the parent (and inherited by the child) until the rename
   Clock::time_point start;
 };
+
+/// SIGINT or SIGTERM when a child's wait status says it was interrupted: it exited 128 + sig (trackdyn run closed
+/// its partial file) or was ended by the signal itself (it came before run installed its handler); 0 otherwise.
+int interrupting_signal(int st) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    if (WIFEXITED(st) && WEXITSTATUS(st) == 128 + sig) return sig;
+    if (WIFSIGNALED(st) && WTERMSIG(st) == sig) return sig;
+  }
+  return 0;
+}
+
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+/// Every case's hash (empty where the case cannot be read: that case fails on its own later). Two cases with one
+/// hash would compute the same thing twice and make two summary rows that claim different inputs; this is an input
+/// error rather than a silent dedupe, because the summary has one row per grid point the user wrote and a dropped
+/// row would hide a typo (e.g. "100 km/h" twice where "120 km/h" was meant).
+std::vector<std::string> distinct_case_hashes(const std::vector<SweepCase>& cases, const std::string& case_path) {
+  std::vector<std::string> hashes(cases.size());
+  std::map<std::string, std::size_t> first;
+  for (const SweepCase& c : cases) {
+    try {
+      hashes[c.index] = case_hash(read_case(case_path, c.overrides));
+    } catch (const Error&) {
+      continue;
+    }
+    const auto [it, inserted] = first.emplace(hashes[c.index], c.index);
+    if (inserted) continue;
+    auto describe = [](const SweepCase& k) {
+      std::string d = "'" + k.name + "' (";
+      for (std::size_t i = 0; i < k.overrides.size(); ++i)
+        if (k.overrides[i] != kDropSweepOverride) d += (d.back() == '(' ? "" : ", ") + k.overrides[i];
+      return d + (d.back() == '(' ? "design " + k.design + ")" : ")");
+    };
+    throw InputError(case_path + ": [sweep]: cases " + describe(cases[it->second]) + " and " + describe(c) +
+                     " resolve to the same case (case_hash " + hashes[c.index] +
+                     "); remove one of the duplicate values or variants");
+  }
+  return hashes;
+}
 
 class Runner {
  public:
@@ -97,7 +141,11 @@ class Runner {
       : cases_(cases), o_(o), outcomes_(cases.size()) {}
 
   std::vector<CaseOutcome> run() {
+    hashes_ = distinct_case_hashes(cases_, o_.case_path);
     make_dirs(o_.dir);
+    // Root ignores mode bits but not a read-only mount; access() answers for this process either way.
+    if (::access(o_.dir.c_str(), W_OK | X_OK) != 0)
+      throw OutputError("cannot write in the output folder " + o_.dir + ": " + std::strerror(errno));
     t0_ = Clock::now();
     std::vector<std::size_t> queue;
     for (const SweepCase& c : cases_)
@@ -133,35 +181,72 @@ class Runner {
 
   std::string part_of(const SweepCase& c) const { return case_file(o_.dir, c) + ".part"; }
   std::string log_of(const SweepCase& c) const { return o_.dir + "/" + c.name + ".log"; }
+  /// flock(2) on DIR/NAME.h5.lock stops two sweeps on one folder from writing one case: the holder (a sweep and,
+  /// through the inherited descriptor, its child) writes NAME.h5.part and renames it; the lock goes with the last
+  /// process that holds the descriptor, so a killed parent's child keeps it until it has closed its file. Lock files
+  /// stay (removing one could let a third process lock a new file while the old one is held).
+  std::string lock_of(const SweepCase& c) const { return case_file(o_.dir, c) + ".lock"; }
 
-  // Resume check; true when the case has to run.
+  // Resume check; true when the case has to run (stale files are removed at launch, under the case's lock).
   bool prepare(const SweepCase& c) {
     CaseOutcome& out = outcomes_[c.index];
-    std::string hash;
-    try {
-      hash = case_hash(read_case(o_.case_path, c.overrides));
-    } catch (const Error& e) {
+    if (hashes_[c.index].empty()) {
+      try {
+        (void)read_case(o_.case_path, c.overrides);
+        out.message = "the case cannot be read";
+      } catch (const Error& e) {
+        out.message = e.what();
+      }
       out.status = CaseStatus::kFailed;
-      out.message = e.what();
       report(c, out);
       return false;
     }
-    const std::string file = case_file(o_.dir, c);
+    return !reuse(c);
+  }
+
+  // A complete file of this case from an earlier (or a concurrent) sweep: counted as complete.
+  bool reuse(const SweepCase& c) {
+    CaseOutcome& out = outcomes_[c.index];
     double wall = -1;
-    if (reusable(file, hash, &wall)) {
-      out.status = CaseStatus::kComplete;
-      out.reused = true;
-      out.wall_time = wall;
-      report(c, out);
-      return false;
-    }
-    std::remove(file.c_str());  // stale: partial, of another case, or unreadable
-    std::remove(part_of(c).c_str());
+    if (!reusable(case_file(o_.dir, c), hashes_[c.index], &wall)) return false;
+    out.status = CaseStatus::kComplete;
+    out.reused = true;
+    out.wall_time = wall;
+    report(c, out);
     return true;
+  }
+
+  // The case's lock, or -1 (the case then has its outcome: another process writes it, or no lock file).
+  int lock(const SweepCase& c) {
+    CaseOutcome& out = outcomes_[c.index];
+    const std::string path = lock_of(c);
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0) return fd;
+    const int err = errno;
+    if (fd >= 0) ::close(fd);
+    ++ran_;
+    if (fd >= 0 && err == EWOULDBLOCK) {
+      out.status = CaseStatus::kNotRun;
+      out.message = "another process holds " + path + " (a second sweep on this folder?)";
+    } else {
+      out.status = CaseStatus::kFailed;
+      out.file_error = true;
+      out.message = "cannot lock " + path + ": " + std::strerror(err);
+    }
+    report(c, out);
+    return -1;
   }
 
   void launch(std::size_t i) {
     const SweepCase& c = cases_[i];
+    const int lock_fd = lock(c);
+    if (lock_fd < 0) return;
+    if (reuse(c)) {  // completed by another sweep since prepare()
+      ::close(lock_fd);
+      return;
+    }
+    std::remove(case_file(o_.dir, c).c_str());  // stale: of another case_hash, partial or unreadable
+    std::remove(part_of(c).c_str());
     std::vector<std::string> args = {"trackdyn", "run", o_.case_path, "-o", part_of(c)};
     for (const std::string& s : c.overrides) {
       args.push_back("--set");
@@ -181,11 +266,17 @@ class Runner {
     sigaddset(&block, SIGTERM);
     sigprocmask(SIG_BLOCK, &block, &old);
     const Clock::time_point start = Clock::now();
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid == 0) {
       // Child: async-signal-safe calls only until execv.
       ::signal(SIGINT, SIG_DFL);
       ::signal(SIGTERM, SIG_DFL);
+      // SIGTERM when the sweep dies, even by SIGKILL: the run closes its partial file and exits 143. A parent that
+      // died before prctl() took effect has left us to another process: getppid() tells.
+      ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (::getppid() != parent) ::_exit(128 + SIGTERM);
+      ::fcntl(lock_fd, F_SETFD, 0);  // this case's lock, and only this one, survives execv
       sigprocmask(SIG_SETMASK, &old, nullptr);
       const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
       if (fd >= 0) {
@@ -205,6 +296,7 @@ class Runner {
     }
     if (pid < 0) {
       sigprocmask(SIG_SETMASK, &old, nullptr);
+      ::close(lock_fd);
       CaseOutcome& out = outcomes_[i];
       out.status = CaseStatus::kFailed;
       out.message = std::string("cannot start a child process: ") + std::strerror(errno);
@@ -212,7 +304,7 @@ class Runner {
       report(c, out);
       return;
     }
-    running_.push_back(Child{i, pid, start});
+    running_.push_back(Child{i, pid, lock_fd, start});
     sigprocmask(SIG_SETMASK, &old, nullptr);
   }
 
@@ -245,6 +337,7 @@ class Runner {
     out.wall_time = std::chrono::duration<double>(Clock::now() - ch.start).count();
     ++ran_;
     const std::string part = part_of(c);
+    const int sig = interrupting_signal(st);
     if (WIFEXITED(st) && WEXITSTATUS(st) == 0) {
       try {
         if (read_string_attribute(part, "/", "status") != "complete")
@@ -255,17 +348,23 @@ class Runner {
         out.status = CaseStatus::kComplete;
       } catch (const Error& e) {
         out.status = CaseStatus::kFailed;
+        out.file_error = true;
         out.message = e.what();
       }
-    } else if (forwarded_) {
+    } else if (forwarded_ || sig != 0) {
+      // Interrupted, not failed: its .part stays until the next sweep, which runs it again.
       out.status = CaseStatus::kPartial;
-      out.message = "stopped by the sweep's signal";
+      out.signal = sig != 0 ? sig : o_.stop->load();
+      out.message = std::string("interrupted by ") + signal_name(out.signal) +
+                    (forwarded_ ? " (forwarded by the sweep)" : "") + "; a rerun of the sweep runs it again";
     } else {
       out.status = CaseStatus::kFailed;
+      out.file_error = WIFEXITED(st) && WEXITSTATUS(st) == 3;
       const std::string how = WIFEXITED(st) ? "exit status " + std::to_string(WEXITSTATUS(st))
                                             : "killed by signal " + std::to_string(WTERMSIG(st));
       out.message = how + "; the end of " + log_of(c) + ":\n" + tail_of(log_of(c), kLogTailLines);
     }
+    ::close(ch.lock_fd);  // after the rename: the next holder sees the final file
     report(c, out);
   }
 
@@ -324,6 +423,7 @@ class Runner {
   const std::vector<SweepCase>& cases_;
   const SweepRunOptions& o_;
   std::vector<CaseOutcome> outcomes_;
+  std::vector<std::string> hashes_;  ///< case_hash per case
   std::vector<Child> running_;
   Clock::time_point t0_, last_draw_;
   std::size_t mine_ = 0, to_run_ = 0, done_ = 0, ran_ = 0, failed_ = 0, reused_ = 0;

@@ -1,5 +1,9 @@
 #include "trackdyn/core/sweep_summary.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -224,6 +228,19 @@ std::string summary_csv(const SummaryTable& t) {
 void write_sweep_summary(const std::string& dir, const std::string& case_path, const SummaryTable& t) {
   const std::string h5_path = dir + "/summary.h5";
   const std::string csv_path = dir + "/summary.csv";
+  // Two sweeps on one folder would write the same .tmp files at once: DIR/summary.lock (flock) takes turns. The
+  // lock goes when its descriptor closes, also when this process dies.
+  const std::string lock_path = dir + "/summary.lock";
+  struct Lock {
+    int fd;
+    ~Lock() {
+      if (fd >= 0) ::close(fd);
+    }
+  } lock{::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666)};
+  int locked = lock.fd < 0 ? -1 : ::flock(lock.fd, LOCK_EX);
+  while (locked != 0 && lock.fd >= 0 && errno == EINTR) locked = ::flock(lock.fd, LOCK_EX);  // a stop signal
+  if (locked != 0)
+    throw OutputError("cannot lock " + lock_path + ": " + std::strerror(errno));
   {
     H5Writer h5(h5_path + ".tmp");
     h5.set_attribute("/", "trackdyn_version", version_line());

@@ -23,7 +23,7 @@ compgen -G "out/base__*.h5" > /dev/null || { cat first.out; echo "no case finish
 kill -TERM "$pid"
 rc=0; wait "$pid" || rc=$?
 cat first.out
-[ "$rc" -ne 0 ] || { echo "an interrupted sweep must exit non-zero"; exit 1; }
+[ "$rc" -eq 143 ] || { echo "a sweep stopped by SIGTERM must exit 143, got $rc"; exit 1; }
 grep -q "stopped by a signal" first.out
 # The summary of what is complete: 9 rows, at least one complete, at least one never started, nothing failed.
 $check rows out/summary.csv 9 "complete>=1" "not_run>=1" failed=0

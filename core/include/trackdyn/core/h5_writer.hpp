@@ -76,8 +76,9 @@ class H5Writer {
   /// Rows per buffered block (= rows per chunk) of `series`.
   hsize_t series_block_rows(int series) const;
 
-  /// Writes the buffered rows of every series and flushes the file to disk, so that a file left unclosed after
-  /// this point (a killed run) is readable. Not async-signal-safe: on SIGINT set a flag and call it from the loop.
+  /// Writes the buffered rows of every series and asks HDF5 to flush the file. Without SWMR, HDF5 1.10 does not
+  /// make a file whose writer is killed after this point readable (docs/outputs.md): only close() gives a valid
+  /// file. Not async-signal-safe: on SIGINT set a flag and call it from the loop.
   void flush();
   /// flush() and close every handle. Further calls throw OutputError; a second close() does nothing.
   void close();

@@ -13,7 +13,8 @@
 namespace trackdyn::core {
 
 struct RunOptions {
-  std::string output;                      ///< HDF5 path ("" = no file)
+  std::string output;                      ///< HDF5 path ("" = no file); written as OUTPUT.part and renamed to
+                                           ///< OUTPUT once closed (a path ending in .part is written as given)
   bool progress = false;                   ///< a progress line on stderr
   const std::atomic<int>* stop = nullptr;  ///< set non-zero (by a signal handler) to stop: status = partial
 };
@@ -37,8 +38,9 @@ struct RunSummary {
 /// FNV-1a 64 (Fowler, Noll, Vo) of the bytes of text, as 16 hex digits.
 std::string fnv1a64_hex(std::string_view text);
 
-/// 16 hex digits identifying (resolved case, trackdyn version and commit): FNV-1a 64 of both texts. Every run
-/// file stores it as the root attribute `case_hash`; the sweep reuses a complete file whose hash matches.
+/// 16 hex digits identifying (resolved case, trackdyn version and commit, and the bytes of every table file the
+/// case reads: pad curves, irregularity and wheel-defect profiles): FNV-1a 64 of those texts. Every run file stores
+/// it as the root attribute `case_hash`; the sweep reuses a complete file whose hash matches.
 std::string case_hash(const Case& c);
 
 class H5Writer;

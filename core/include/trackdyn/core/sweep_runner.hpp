@@ -1,7 +1,10 @@
 #pragma once
 // Running the cases of a sweep as child processes (SPEC §5 `trackdyn sweep`): each case is
 // `EXE run CASE -o DIR/NAME.h5.part --set K=V ...` with its stdout and stderr in DIR/NAME.log, so a sweep case is a
-// single run by construction. A complete file whose case_hash matches the case is reused.
+// single run by construction. A complete file whose case_hash matches the case is reused. Each child holds the
+// case's lock (DIR/NAME.h5.lock) and gets SIGTERM when the sweep dies (PR_SET_PDEATHSIG). A child that exits
+// 130/143 (or dies of SIGINT/SIGTERM) is interrupted (kPartial), not failed. Two cases with one case_hash are an
+// InputError.
 //
 // POSIX only (fork, execv, waitpid). Call from a single-threaded process.
 #include <atomic>
@@ -26,6 +29,8 @@ struct CaseOutcome {
   bool reused = false;     ///< complete from an earlier sweep
   double wall_time = -1;   ///< [s] elapsed time of the child process; < 0 unknown
   std::string message;     ///< why it failed (the last lines of its log)
+  int signal = 0;          ///< kPartial: SIGINT or SIGTERM that interrupted it (it runs again on the next sweep)
+  bool file_error = false; ///< kFailed by file I/O (the child exited 3, or its file could not be locked or renamed)
 };
 
 /// Root attribute the sweep adds to each case file it completes: the child's elapsed wall time [s], a double.
@@ -52,7 +57,7 @@ std::string case_file(const std::string& dir, const SweepCase& c);
 
 /// Runs this rank's share of `cases` (resume, children, renames, signals as described above). Returns one outcome
 /// per case of `cases` (kNotRun for other ranks' cases and for those a stop left unstarted). Throws OutputError when
-/// the folder cannot be created.
+/// the folder cannot be created or written, InputError when two cases resolve to the same case.
 std::vector<CaseOutcome> run_sweep_cases(const std::vector<SweepCase>& cases, const SweepRunOptions& options);
 
 }  // namespace trackdyn::core
