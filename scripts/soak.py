@@ -1,9 +1,10 @@
 """Soak test of `trackdyn sweep` (issue 9 "Soak"); run through scripts/soak.sh with /usr/bin/python3.
 
-It runs a reference sweep of a tiny case (9 cases, each a fraction of a second) without interruption, then rounds of
-the same sweep into fresh folders: each launch gets one signal (SIGINT, SIGTERM or SIGKILL, to the sweep or to one
-of its children) after a random delay, and the next launch resumes, until a launch completes (exit 0). After each
-launch it checks that
+It runs a reference sweep of a tiny case (6 cases, each a fraction of a second) without interruption, then rounds of
+the same sweep into fresh folders: during each launch, signals (SIGINT, SIGTERM or SIGKILL, to one of the children
+or to the sweep, which ends the launch) come at random moments (exponential gaps, a third of the reference sweep's
+time on average), and the next launch resumes, until a launch completes untouched (exit 0). After each launch it
+checks that
   - the exit status is the one the signal calls for (README "Exit status"; 0 when the signal came too late to
     matter; 2 when a case was left to a still-living child of a killed sweep, which holds its lock);
   - every NAME.h5 in the folder is complete (a final path never holds an incomplete file);
@@ -172,7 +173,14 @@ def main():
     work = a.keep or tempfile.mkdtemp(prefix="trackdyn_soak_")
     os.makedirs(work, exist_ok=True)
     os.chdir(work)
-    shutil.copy(os.path.join(ROOT, "tests", "sweep", "tiny.toml"), "case.toml")
+    # tests/sweep/tiny.toml with 3 x 2 cases (each a fraction of a second).
+    with open(os.path.join(ROOT, "tests", "sweep", "tiny.toml")) as f:
+        text = f.read()
+    grid = '"section.a.pad.stiffness" = ["80 kN/mm", "120 kN/mm", "200 kN/mm"]'
+    if grid not in text:
+        fail("tests/sweep/tiny.toml changed: update the soak's grid")
+    with open("case.toml", "w") as f:
+        f.write(text.replace(grid, '"section.a.pad.stiffness" = ["80 kN/mm", "200 kN/mm"]'))
     os.environ["TRACKDYN_SOURCE_DIR"] = ROOT
     print(f"soak: {td}, seed {seed}, {a.kills} kills, --jobs {a.jobs}, in {work}", flush=True)
 
@@ -189,6 +197,7 @@ def main():
     kills = launches = rounds = lock_waits = 0
     tally = {}
     seen = set()  # every child pid, to check none outlives its round
+    mean_gap = t_ref / 3  # mean time between two signals within a launch [s]
     while kills < a.kills or rounds == 0:
         rounds += 1
         d = f"round{rounds}"
@@ -197,19 +206,22 @@ def main():
         while True:
             launches += 1
             orphans = [p for p in orphans if alive(p)]
+            busy = bool(orphans)
             with open(f"{d}.log", "a") as log:
                 log.write(f"--- launch {launches}\n")
                 log.flush()
                 p = subprocess.Popen(sweep(d), stdout=log, stderr=subprocess.STDOUT)
-            delay = rng.uniform(0, 1.1 * t_ref) if kills < a.kills else None
-            target = rng.choice(["sweep", "child"])
-            sig = rng.choice(SIGNALS)
-            sent = None
             t_start = time.monotonic()
+            next_kill = t_start + rng.expovariate(1 / mean_gap) if kills < a.kills else None
+            sent = []  # (target, signal) delivered in this launch
             while p.poll() is None:
                 for c in children(p.pid):
                     seen.add(c)
-                if delay is not None and sent is None and time.monotonic() - t_start >= delay:
+                now = time.monotonic()
+                if next_kill is not None and now >= next_kill:
+                    # A child twice as often as the sweep: a killed child leaves the sweep running for more signals.
+                    target = rng.choice(["sweep", "child", "child"])
+                    sig = rng.choice(SIGNALS)
                     kids = [c for c in children(p.pid) if alive(c)]
                     if target == "child" and kids:
                         victim = rng.choice(kids)
@@ -220,43 +232,45 @@ def main():
                             orphans += kids
                     try:
                         os.kill(victim, sig)
-                        sent = (target, sig, what, time.monotonic() - t_start)
                     except ProcessLookupError:
-                        delay = None
+                        next_kill = now + rng.expovariate(1 / mean_gap)
+                        continue
+                    kills += 1
+                    round_kills += 1
+                    sent.append((target, sig))
+                    tally[(target, sig.name)] = tally.get((target, sig.name), 0) + 1
+                    print(f"soak: kill {kills:3d}: {sig.name:7s} to {what} at {now - t_start:.3f} s of launch "
+                          f"{launches}", flush=True)
+                    stop = target == "sweep" or kills >= a.kills
+                    next_kill = None if stop else now + rng.expovariate(1 / mean_gap)
                 time.sleep(0.002)
             rc = p.returncode
-            busy = bool(orphans) and any(alive(o) for o in orphans)
-            if sent is None:
-                if rc == 0:
-                    check_finals(d)
-                    break
-                # Unsignalled and not complete: only a case still held by a killed sweep's child may cause it.
-                with open(f"{d}.log") as f:
-                    held = "another process holds" in f.read().rsplit("--- launch", 1)[-1]
-                if rc == 2 and held:
-                    lock_waits += 1
-                    time.sleep(0.05)
-                    continue
-                fail(f"launch {launches} ({d}): exit {rc} without a signal; see {work}/{d}.log")
-            target, sig, what, at = sent
-            kills += 1
-            round_kills += 1
-            tally[(target, sig.name)] = tally.get((target, sig.name), 0) + 1
-            want = {0}
-            if target == "sweep":
-                want |= {128 + sig, -sig} if sig != signal.SIGKILL else {-signal.SIGKILL}
-            else:
-                want |= {128 + sig} if sig != signal.SIGKILL else {2}
-            if busy or target == "child":
-                want.add(2)  # a case left to a killed sweep's child (its lock), or another child's case failed
             with open(f"{d}.log") as f:
-                if "another process holds" in f.read().rsplit("--- launch", 1)[-1]:
-                    lock_waits += 1
-            print(f"soak: kill {kills:3d}: {sig.name:7s} to {what} at {at:.3f} s -> sweep exit {rc}", flush=True)
+                held = "another process holds" in f.read().rsplit("--- launch", 1)[-1]
+            lock_waits += held
+            # README "Exit status": the sweep's own signal first; else 2 when a case failed (a child killed by
+            # SIGKILL) or was left to a killed sweep's child (its lock); else 130/143 for interrupted children.
+            want = {0}
+            parent = [s for t, s in sent if t == "sweep"]
+            child = [s for t, s in sent if t == "child"]
+            if parent:
+                want = {0, 128 + parent[0], -parent[0]} if parent[0] != signal.SIGKILL else {0, -signal.SIGKILL}
+            else:
+                if signal.SIGKILL in child or held:
+                    want.add(2)
+                want |= {128 + s for s in child if s != signal.SIGKILL}
+            if busy and held:
+                want.add(2)
+            print(f"soak: launch {launches} ({d}): exit {rc}" + (" (a case was held by a killed sweep's child)"
+                                                                   if held else ""), flush=True)
             if rc not in want:
-                fail(f"launch {launches}: {sig.name} to {target}: exit {rc}, expected one of {sorted(want)}; "
-                     f"see {work}/{d}.log")
+                fail(f"launch {launches}: after {[(t, s.name) for t, s in sent]}: exit {rc}, expected one of "
+                     f"{sorted(want)}; see {work}/{d}.log")
             check_finals(d)
+            if not sent and rc == 0:
+                break
+            if not sent and held:
+                time.sleep(0.05)
         deadline = time.monotonic() + 15
         while any(alive(c) for c in seen) and time.monotonic() < deadline:
             time.sleep(0.05)
