@@ -206,7 +206,6 @@ def main():
         while True:
             launches += 1
             orphans = [p for p in orphans if alive(p)]
-            busy = bool(orphans)
             with open(f"{d}.log", "a") as log:
                 log.write(f"--- launch {launches}\n")
                 log.flush()
@@ -250,17 +249,16 @@ def main():
             lock_waits += held
             # README "Exit status": the sweep's own signal first; else 2 when a case failed (a child killed by
             # SIGKILL) or was left to a killed sweep's child (its lock); else 130/143 for interrupted children.
+            # A signal to the sweep that comes after it has read its stop flag (while it writes the summary) leaves
+            # the status that the children's signals give.
             want = {0}
             parent = [s for t, s in sent if t == "sweep"]
             child = [s for t, s in sent if t == "child"]
-            if parent:
-                want = {0, 128 + parent[0], -parent[0]} if parent[0] != signal.SIGKILL else {0, -signal.SIGKILL}
-            else:
-                if signal.SIGKILL in child or held:
-                    want.add(2)
-                want |= {128 + s for s in child if s != signal.SIGKILL}
-            if busy and held:
+            if signal.SIGKILL in child or held:
                 want.add(2)
+            want |= {128 + s for s in child if s != signal.SIGKILL}
+            if parent:
+                want |= {-signal.SIGKILL} if parent[0] == signal.SIGKILL else {128 + parent[0], -parent[0]}
             print(f"soak: launch {launches} ({d}): exit {rc}" + (" (a case was held by a killed sweep's child)"
                                                                    if held else ""), flush=True)
             if rc not in want:
