@@ -1,6 +1,6 @@
 #pragma once
 // Sub-commands that live in their own files. Each gets the arguments after its name and returns the exit status
-// (0 success, 1 bad input, 2 numerical failure, 3 file I/O); it may throw trackdyn::Error, which main() reports.
+// (app/exit_status.hpp); it may throw, and main() reports the exception with the matching status.
 namespace trackdyn::app {
 
 /// `trackdyn sweep CASE [-o DIR] [--jobs N]` (SPEC §5).
