@@ -183,6 +183,17 @@ std::vector<std::string> BeamSection::validate() const {
   return p;
 }
 
+ModeCountEstimate estimate_modes(const BeamSection& s, double length, BeamTheory theory, double max_frequency_hz) {
+  ModeCountEstimate e;
+  if (!(length > 0) || !(max_frequency_hz > 0) || !s.validate().empty()) return e;
+  const Rigidity r = rigidity(s, theory);
+  const Wave wv = detail::wave_numbers(r, 2.0 * kPi * max_frequency_hz);
+  const bool second = !r.eb && wv.a2 < 0;  // above the cut-off: c = sqrt(-a2) propagates
+  e.modes = 2.0 + std::max(0.0, wv.b * length / kPi - 0.5) + (second ? wv.k2 * length / kPi : 0.0);
+  e.max_wavenumber = std::max(wv.b, wv.k2);
+  return e;
+}
+
 int FreeFreeBeam::count_below(double omega) const {
   if (!(omega > 0)) return 0;
   const Rigidity r = rigidity(section_, theory_);

@@ -189,3 +189,39 @@ TEST_CASE("invalid beam input throws InputError listing every problem", "[input]
   CHECK_THROWS_AS(FreeFreeBeam(uic60(), 10.0, BeamTheory::kTimoshenko, std::numeric_limits<double>::infinity()),
                   trackdyn::InputError);
 }
+
+TEST_CASE("estimate_modes: the asymptotic mode count against the Wittrick-Williams count", "[unit]") {
+  // Weyl's count k L / pi per propagating branch misses the exact count only by the free ends' phase, which is
+  // bounded (Euler-Bernoulli: b_n L - (n + 1/2) pi -> 0; at low n the error is below one mode, and above the
+  // Timoshenko cut-off each of the two branches adds at most one more). So |estimate - count| <= 2 for every
+  // beam, frequency and theory; the sizes this guards (memory, run time) need far less.
+  BeamSection concrete;  // the default B70-like sleeper of case.hpp
+  concrete.youngs_modulus = 38e9;
+  concrete.shear_modulus = 15.8e9;
+  concrete.density = 2500.0;
+  concrete.area = 0.0415;
+  concrete.second_moment = 1.184e-4;
+  concrete.shear_coefficient = 0.833;
+  struct Beam {
+    BeamSection s;
+    double length;
+  };
+  const Beam beams[] = {{uic60(), 10.0}, {uic60(), 60.3}, {uic60(), 200.0}, {concrete, 2.6}};
+  double worst = 0;
+  for (const Beam& b : beams)
+    for (BeamTheory th : {BeamTheory::kTimoshenko, BeamTheory::kEulerBernoulli}) {
+      const FreeFreeBeam beam(b.s, b.length, th, 10.0);  // only count_below is used
+      for (double f : {50.0, 200.0, 1000.0, 3000.0, 5000.0, 6000.0, 12000.0, 20000.0}) {
+        const int exact = beam.count_below(2.0 * kPi * f);
+        const double est = trackdyn::modes::estimate_modes(b.s, b.length, th, f).modes;
+        INFO("L = " << b.length << " m, f = " << f << " Hz, EB = " << (th == BeamTheory::kEulerBernoulli)
+                    << ": count " << exact << ", estimate " << est);
+        CHECK(std::abs(est - exact) <= 2.0);
+        worst = std::max(worst, std::abs(est - exact));
+      }
+    }
+  std::printf("estimate_modes: largest |estimate - count| = %.3f modes\n", worst);  // 1.28 when written
+  // A 1 MHz request is sized instantly (it would be some 10^5 modes per rail).
+  const double huge = trackdyn::modes::estimate_modes(uic60(), 60.3, BeamTheory::kTimoshenko, 1e6).modes;
+  CHECK(huge > 5e4);
+}

@@ -39,6 +39,18 @@ struct BeamSection {
   std::vector<std::string> validate() const;
 };
 
+/// What FreeFreeBeam(s, length, theory, max_frequency_hz) would hold, estimated without finding a root (so that
+/// a model can be sized, and refused, before it is built). Weyl's asymptotic count for a one-dimensional wave
+/// guide: each propagating branch of wavenumber k(omega) contributes k L / pi modes below omega, the free ends
+/// shifting the count by a bounded phase (Euler-Bernoulli free-free: b_n L = (n + 1/2) pi asymptotically, so
+/// N = 2 rigid + floor(b L / pi - 1/2) elastic). Timoshenko: b, plus c L / pi above the cut-off (the second
+/// branch). The estimate is within a few modes of count_below() (test_beam_properties: |error| <= 2).
+struct ModeCountEstimate {
+  double modes = 0;           ///< retained modes, rigid ones included (a double: it may exceed any int)
+  double max_wavenumber = 0;  ///< the largest wavenumber of a retained mode [1/m], as FreeFreeBeam::max_wavenumber
+};
+ModeCountEstimate estimate_modes(const BeamSection& s, double length, BeamTheory theory, double max_frequency_hz);
+
 /// Free-free modes of one beam, truncated by frequency and/or count.
 class FreeFreeBeam {
  public:
