@@ -5,6 +5,8 @@ Every function returns the matplotlib Figure (shown inline by Jupyter) and saves
 
 # The Agg canvas is attached to each Figure explicitly, so the global backend is left alone (switching it would
 # break a notebook's inline display) and no display is needed.
+import warnings
+
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
@@ -78,7 +80,11 @@ def _reduce(values, how):
     if values.ndim == 1:
         return values
     flat = values.reshape(values.shape[0], -1)
-    return flat.max(axis=1) if how == "max" else flat.min(axis=1)
+    # over the wheels that have a value: a wheelset outside the summary window is missing (NaN), not a result;
+    # a case with none stays NaN (a gap in the line)
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows
+        return np.nanmax(flat, axis=1) if how == "max" else np.nanmin(flat, axis=1)
 
 
 # Track engineers quote stiffness in kN/mm and damping in kNs/m (SPEC.md section 4): group labels use those.

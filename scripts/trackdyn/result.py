@@ -34,6 +34,30 @@ def _attribute_value(value):
     return value
 
 
+# Summary extremes (per wheel) that a wheelset outside the summary window cannot have. Files written before
+# /summary/in_window held -inf / +inf there; both mean "missing" and are read as NaN.
+EXTREMES = ("max_force", "min_force", "overload", "unload", "max_force_filtered", "min_force_filtered",
+            "loss_of_contact")
+
+
+def missing_as_nan(name, value):
+    """value with +-inf replaced by NaN when ``name`` is a summary extreme (a missing value, never a result)."""
+    if name in EXTREMES and isinstance(value, np.ndarray) and value.dtype.kind == "f" and np.isinf(value).any():
+        value = np.where(np.isinf(value), np.nan, value)
+    return value
+
+
+def missing_wheelsets(items):
+    """1-based wheelsets whose extremes are missing: /summary/in_window == 0, else (older files) NaN max_force."""
+    in_window = items.get("in_window", (None, ""))[0]
+    if isinstance(in_window, np.ndarray) and in_window.ndim == 2:
+        return [w + 1 for w in range(in_window.shape[0]) if np.all(in_window[w] == 0)]
+    max_force = items.get("max_force", (None, ""))[0]
+    if isinstance(max_force, np.ndarray) and max_force.ndim == 2:
+        return [w + 1 for w in range(max_force.shape[0]) if np.all(np.isnan(max_force[w]))]
+    return []
+
+
 def _read(dataset):
     """A dataset's values: numbers as a numpy array (a 0-d one for a scalar), strings as an array of str."""
     if h5py.check_string_dtype(dataset.dtype) is not None:
@@ -177,8 +201,16 @@ class Result:
     @property
     def summary(self):
         """The /summary datasets as a dict name -> value (scalars as float/int, arrays as numpy arrays),
-        nested groups as "group/name"."""
+        nested groups as "group/name". A wheelset that never entered the summary window has missing (NaN)
+        extremes and ``in_window`` 0 (a warning says which); see ``wheelsets_outside_window``."""
         return {name: value for name, (value, _) in self._summary_items().items()}
+
+    @property
+    def wheelsets_outside_window(self):
+        """1-based wheelsets that never entered the summary window (their extremes are NaN)."""
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return missing_wheelsets(self._summary_items())
 
     @property
     def summary_units(self):
@@ -193,12 +225,16 @@ class Result:
 
         def visit(name, obj):
             if isinstance(obj, h5py.Dataset):
-                value = _read(obj)
+                value = missing_as_nan(name, _read(obj))
                 if isinstance(value, np.ndarray) and value.shape == ():
                     value = value.item()
                 items[name] = (value, _units(obj))
 
         group.visititems(visit)
+        outside = missing_wheelsets(items)
+        if outside:
+            warnings.warn(f"trackdyn: {self.path}: wheelset(s) {', '.join(str(w) for w in outside)} never entered "
+                          "the summary window: their extremes are missing (NaN)", stacklevel=3)
         return items
 
 

@@ -8,6 +8,9 @@ Every dataset's ``units`` attribute gives the column's units.
 
 CSV: one header line of column names, each optionally followed by its unit in brackets (``speed [m/s]``); lines
 starting with ``#`` are comments. A column whose every cell is a number (or empty = NaN) is float; others are str.
+
+Missing values are NaN: a failed case's cells, and the extremes (max_force, overload, ...) of a wheelset that never
+entered the summary window (its ``in_window`` count is 0; older files wrote +-inf there, read as NaN).
 """
 
 import csv
@@ -16,6 +19,8 @@ import re
 
 import h5py
 import numpy as np
+
+from .result import missing_as_nan
 
 __all__ = ["SummaryTable", "read_summary_table"]
 
@@ -89,7 +94,7 @@ def _read_h5(path, group):
             if h5py.check_string_dtype(obj.dtype) is not None:
                 columns[name] = np.asarray(obj.asstr()[()], dtype=object)
             else:
-                columns[name] = np.asarray(obj[()])
+                columns[name] = missing_as_nan(name, np.asarray(obj[()]))
             units[name] = _units_attr(obj)
     return SummaryTable(columns, units)
 
@@ -120,7 +125,8 @@ def _read_csv(path):
     for j, name in enumerate(names):
         cells = [row[j] for row in body]
         try:
-            columns[name] = np.array([_number(c) for c in cells], dtype=float)
+            # per-wheel CSV columns are NAME.wW.rR: an extreme's +-inf (older files) is missing, NaN
+            columns[name] = missing_as_nan(name.split(".")[0], np.array([_number(c) for c in cells], dtype=float))
         except ValueError:
             columns[name] = np.array([c.strip() for c in cells], dtype=object)
     return SummaryTable(columns, units)
