@@ -36,15 +36,22 @@ double curvature_ratio(const CompleteElliptic& c, double axis_ratio) {
   return (c.k - c.k_minus_e_over_m) / (axis_ratio * axis_ratio * c.k_minus_e_over_m);
 }
 
-Solution solve(double youngs_modulus, double poisson, double wheel_radius,
+Solution solve(const ElasticMaterial& wheel, const ElasticMaterial& rail, double wheel_radius,
                double wheel_profile_radius, double rail_head_radius) {
   std::vector<std::string> problems;
   auto bad = [&problems](const std::string& what, double got) {
     problems.push_back(what + ", got " + number(got));
   };
-  if (!(youngs_modulus > 0.0) || !std::isfinite(youngs_modulus))
-    bad("Hertz constant: youngs_modulus: expected > 0 Pa", youngs_modulus);
-  if (!(poisson > -1.0 && poisson <= 0.5)) bad("Hertz constant: poisson: expected in (-1, 0.5]", poisson);
+  const bool same = wheel.youngs_modulus == rail.youngs_modulus && wheel.poisson == rail.poisson;
+  const ElasticMaterial* materials[2] = {&wheel, &rail};
+  for (int i = 0; i < (same ? 1 : 2); ++i) {
+    const ElasticMaterial& mat = *materials[i];
+    const std::string body = same ? "" : i == 0 ? "wheel " : "rail ";
+    if (!(mat.youngs_modulus > 0.0) || !std::isfinite(mat.youngs_modulus))
+      bad("Hertz constant: " + body + "youngs_modulus: expected > 0 Pa", mat.youngs_modulus);
+    if (!(mat.poisson > -1.0 && mat.poisson <= 0.5))
+      bad("Hertz constant: " + body + "poisson: expected in (-1, 0.5]", mat.poisson);
+  }
   if (!(wheel_radius > 0.0) || !std::isfinite(wheel_radius))
     bad("Hertz constant: wheel radius: expected > 0 m", wheel_radius);
   if (!(rail_head_radius > 0.0) || !std::isfinite(rail_head_radius))
@@ -71,7 +78,10 @@ Solution solve(double youngs_modulus, double poisson, double wheel_radius,
   Solution s;
   s.major_along_x = curv_a <= curv_b;
   s.small_curvature = std::min(curv_a, curv_b);
-  s.e_star = youngs_modulus / (2.0 * (1.0 - poisson * poisson));
+  // 1/E* = (1 − ν_w²)/E_w + (1 − ν_r²)/E_r, written as a product over a sum (E/(2 (1 − ν²)) for one material)
+  const double cw = 1.0 - wheel.poisson * wheel.poisson, cr = 1.0 - rail.poisson * rail.poisson;
+  s.e_star = same ? wheel.youngs_modulus / (2.0 * cw)
+                  : wheel.youngs_modulus * rail.youngs_modulus / (cw * rail.youngs_modulus + cr * wheel.youngs_modulus);
   const double target = std::max(curv_a, curv_b) / s.small_curvature;  // >= 1
 
   // B/A decreases monotonically from ∞ (k' → 0) to 1 (k' = 1): bracket, then bisect to rounding.
@@ -109,16 +119,21 @@ double constant_of(const Solution& s) {
 
 double hertz_constant(double youngs_modulus, double poisson, double wheel_radius,
                       double wheel_profile_radius, double rail_head_radius) {
-  return constant_of(
-      solve(youngs_modulus, poisson, wheel_radius, wheel_profile_radius, rail_head_radius));
+  const ElasticMaterial steel{youngs_modulus, poisson};
+  return constant_of(solve(steel, steel, wheel_radius, wheel_profile_radius, rail_head_radius));
+}
+
+double hertz_constant(const ElasticMaterial& wheel, const ElasticMaterial& rail, double wheel_radius,
+                      double wheel_profile_radius, double rail_head_radius) {
+  return constant_of(solve(wheel, rail, wheel_radius, wheel_profile_radius, rail_head_radius));
 }
 
 HertzEllipse hertz_ellipse(double youngs_modulus, double poisson, double wheel_radius,
                            double wheel_profile_radius, double rail_head_radius, double load) {
   if (!(load > 0.0) || !std::isfinite(load))
     throw InputError("Hertz ellipse: load: expected > 0 N, got " + number(load));
-  const Solution s =
-      solve(youngs_modulus, poisson, wheel_radius, wheel_profile_radius, rail_head_radius);
+  const ElasticMaterial steel{youngs_modulus, poisson};
+  const Solution s = solve(steel, steel, wheel_radius, wheel_profile_radius, rail_head_radius);
   HertzEllipse r;
   r.constant = constant_of(s);
   r.compression = std::cbrt((load / r.constant) * (load / r.constant));

@@ -81,10 +81,16 @@ std::vector<std::string> WheelFlat::validate() const {
     problems.push_back("wheel_defect: wheel radius: expected > 0 m, got " + number(radius));
   if (!(depth > 0.0) || !std::isfinite(depth))
     problems.push_back("wheel_defect.depth: expected > 0 m, got " + number(depth));
+  // A sharp flat is a chord of the wheel's circle (half angle asin(l / 2R)): l < 2R. A rounded flat's length is
+  // an arc of the rolling circle: l < 2 pi R. Its depth cannot exceed the wheel's radius.
   const double max_length = rounded ? kTwoPi * radius : 2.0 * radius;
   if (!(length > 0.0) || !(length < max_length))
-    problems.push_back("wheel_defect.length: expected in (0, " + number(max_length) +
-                       ") m, got " + number(length));
+    problems.push_back("wheel_defect.length: expected in (0, " + number(max_length) + ") m (" +
+                       (rounded ? "the circumference 2 pi R" : "the diameter 2 R, a sharp flat is a chord") +
+                       " of a wheel of radius R = " + number(radius) + " m), got " + number(length) + " m");
+  if (std::isfinite(depth) && depth >= radius)
+    problems.push_back("wheel_defect.depth: expected < the wheel radius " + number(radius) + " m, got " +
+                       number(depth) + " m");
   return problems;
 }
 

@@ -55,6 +55,18 @@ TEST_CASE("Hertz constant: sphere-on-plane limit for equal curvatures", "[unit][
   }
 }
 
+TEST_CASE("Hertz constant: wheel and rail of different steels", "[unit]") {
+  // 1/E* = (1 - nu_w^2)/E_w + (1 - nu_r^2)/E_r (Johnson 1985, §4.2), here on the sphere-on-plane limit.
+  const ElasticMaterial wheel{190e9, 0.27}, rail{210e9, 0.2963};
+  const double e_star = 1.0 / ((1 - 0.27 * 0.27) / 190e9 + (1 - 0.2963 * 0.2963) / 210e9);
+  CHECK_THAT(hertz_constant(wheel, rail, 0.46, kInf, 0.46), WithinRel(4.0 / 3.0 * e_star * std::sqrt(0.46), 1e-10));
+  // one material: the same constant as the one-material form, to rounding
+  const ElasticMaterial steel{kSteel, kNu};
+  CHECK_THAT(hertz_constant(steel, steel, 0.46, kInf, 0.30), WithinRel(hertz_constant(kSteel, kNu, 0.46, kInf, 0.30), 1e-15));
+  CHECK_THROWS_WITH(hertz_constant(ElasticMaterial{190e9, 0.6}, rail, 0.46, kInf, 0.3),
+                    Catch::Contains("wheel poisson: expected in (-1, 0.5]"));
+}
+
 TEST_CASE("Hertz constant is symmetric in the two relative curvatures", "[unit]") {
   // Swapping A and B turns the ellipse by 90 degrees; the load-approach law is unchanged.
   constexpr double kSymmetryTol = 1e-14;  // the same arithmetic on swapped inputs

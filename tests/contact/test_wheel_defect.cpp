@@ -69,6 +69,9 @@ TEST_CASE("Sharp wheel flat: the chord geometry", "[unit][verification]") {
     CHECK_THAT(deeper.derivative(t + 2 * kPi * 7), WithinRel(deeper.derivative(t), 1e-7));
   }
   CHECK(WheelFlat{1.0, 1e-3, false, kR}.validate().size() == 1);  // chord longer than 2R
+  CHECK(WheelFlat{3.0, 1e-3, true, kR}.validate().size() == 1);   // arc longer than the circumference
+  CHECK(WheelFlat{2.8, 1e-3, true, kR}.validate().empty());       // an arc may exceed 2R, not 2 pi R
+  CHECK(WheelFlat{0.05, kR, true, kR}.validate().size() == 1);    // deeper than the radius
 }
 
 TEST_CASE("Wheel profile: periodic interpolation", "[unit]") {

@@ -20,6 +20,18 @@ double hertz_constant(double youngs_modulus,        ///< E [Pa], > 0
                       double wheel_profile_radius,  ///< R_p transverse [m]; +inf = cylindrical
                       double rail_head_radius);     ///< R_r transverse [m], > 0
 
+/// Elastic constants of one body.
+struct ElasticMaterial {
+  double youngs_modulus = 0.0;  ///< E [Pa], > 0
+  double poisson = 0.0;         ///< ν [-], in (−1, 0.5]
+};
+/// The same constant for a wheel and a rail of different materials: 1/E* = (1 − ν_w²)/E_w + (1 − ν_r²)/E_r
+/// (Johnson §4.2) in place of 2 (1 − ν²)/E. Throws InputError as hertz_constant (each material checked).
+double hertz_constant(const ElasticMaterial& wheel, const ElasticMaterial& rail,
+                      double wheel_radius,          ///< R_w rolling radius [m], > 0
+                      double wheel_profile_radius,  ///< R_p transverse [m]; +inf = cylindrical
+                      double rail_head_radius);     ///< R_r transverse [m], > 0
+
 /// The Hertz contact ellipse under a normal load (same geometry arguments as hertz_constant).
 struct HertzEllipse {
   double semi_axis_x;     ///< a [m], along the rail, > 0
