@@ -146,16 +146,54 @@ int cmd_check(const Args& a) {
     if (b.info.gap_weightless[i] != 0 || b.info.gap_self_weight[i] != 0)
       std::cout << "  void at sleeper " << i + 1 << ": clearance " << b.info.gap_self_weight[i] * 1e3
                 << " mm under self-weight, " << b.info.gap_weightless[i] * 1e3 << " mm weightless\n";
-  std::cout << "Vehicle: " << m.vehicle->num_dofs() << " coordinates, " << m.num_wheelsets()
-            << " wheelsets; contact " << (m.contact.model == contact::ContactModel::kHertz ? "Hertz C_H = " : "linear k = ")
-            << (m.contact.model == contact::ContactModel::kHertz ? m.contact.hertz.constant : m.contact.linear.stiffness)
-            << "\n";
+  std::cout << "Vehicle: " << m.vehicle->num_dofs() << " coordinates, " << m.num_wheelsets() << " wheelsets; contact";
+  // one law per wheelset (a train's vehicles may differ): runs of equal laws are printed once
+  for (int k = 0; k < m.num_wheelsets();) {
+    const contact::WheelRailContact& law = m.contact[static_cast<std::size_t>(k)];
+    const bool hertz = law.model == contact::ContactModel::kHertz;
+    const double value = hertz ? law.hertz.constant : law.linear.stiffness;
+    int last = k;
+    while (last + 1 < m.num_wheelsets()) {
+      const contact::WheelRailContact& nx = m.contact[static_cast<std::size_t>(last + 1)];
+      if (nx.model != law.model || (hertz ? nx.hertz.constant : nx.linear.stiffness) != value) break;
+      ++last;
+    }
+    std::cout << (k ? "; " : " ") << "wheelset" << (last > k ? "s " : " ") << k + 1
+              << (last > k ? ".." + std::to_string(last + 1) : std::string()) << ": "
+              << (hertz ? "Hertz C_H = " : "linear k = ") << value << (hertz ? " N/m^1.5" : " N/m");
+    k = last + 1;
+  }
+  std::cout << "\n";
   std::cout << "State: " << m.layout.size() << " values\n";
+  {
+    // The estimates build_model checked before building (ModelInfo::size), against this machine.
+    const SizeEstimate& e = b.info.size;
+    const std::string out = default_output(a.case_path);
+    auto mb = [](double bytes) {
+      return std::isfinite(bytes) ? std::to_string(std::llround(bytes / 1e6)) + " MB" : std::string("unknown");
+    };
+    std::cout << "Size estimate: " << e.rail_modes << " modes per rail (" << m.rail.size() << " computed), "
+              << e.state << " state values; memory about " << mb(e.memory_bytes()) << " (rail mode table "
+              << mb(e.mode_table_bytes) << ", static Jacobian " << mb(e.jacobian_bytes) << ", model and workspace "
+              << mb(e.model_bytes) << ", summary series " << mb(e.buffer_bytes) << ") of "
+              << mb(available_memory()) << " available; run file about " << mb(e.output_bytes) << " for "
+              << e.samples << " samples (uncompressed), " << mb(free_disk(out)) << " free for " << out << "\n";
+  }
   std::cout << "Run: first wheelset from x = " << b.info.start << " m to " << b.info.end << " m";
   if (c.simulation.analysis == Analysis::dynamic)
     std::cout << " at " << c.simulation.speed * 3.6 << " km/h (" << (b.info.end - b.info.start) / c.simulation.speed
               << " s, " << std::lround((b.info.end - b.info.start) / c.simulation.speed / c.simulation.time_step)
               << " steps of " << c.simulation.time_step * 1e6 << " us)";
+  std::cout << "\nSummary window: " << b.info.window_start << " .. " << b.info.window_end
+            << " m (each wheelset's extremes count while it is inside)";
+  {
+    std::string outside;
+    for (int k = 0; k < m.num_wheelsets(); ++k)
+      if (!b.info.enters_window[static_cast<std::size_t>(k)]) outside += (outside.empty() ? "" : ", ") + std::to_string(k + 1);
+    if (!outside.empty())
+      std::cout << "\nwarning: wheelset(s) " << outside << " never enter the summary window: their extremes will be "
+                   "missing (NaN); widen summary.window or lengthen the run (simulation.end)";
+  }
   std::cout << "\nStability: largest eigenvalue magnitude rho ~ " << est.rho << " 1/s (" << est.source
             << "); h*rho = " << est.h_rho << " (rk4 limit " << kRk4StabilityLimit
             << "); h*omega_max = " << est.h_omega << "\n";
@@ -195,11 +233,17 @@ int cmd_run(const Args& a) {
   std::cout << "Wrote " << opt.output << " (" << s.status << ", " << s.steps << " steps, " << std::fixed
             << std::setprecision(2) << s.wall_seconds << " s)\n";
   std::cout << "wheelset rail  static [kN]  max [kN]  min [kN]  overload  unload  no contact [ms]\n";
-  for (int j = 0; j < 2 * nw; ++j)
+  std::string outside;  // wheelsets that never entered the window: their extremes are missing (NaN)
+  for (int j = 0; j < 2 * nw; ++j) {
     std::cout << std::setw(8) << j / 2 + 1 << std::setw(5) << j % 2 << std::setw(13) << s.static_force[j] / 1e3
               << std::setw(10) << s.max_force[j] / 1e3 << std::setw(10) << s.min_force[j] / 1e3 << std::setw(10)
               << ratio(s.max_force[j], s.static_force[j]) << std::setw(8) << ratio(s.min_force[j], s.static_force[j])
               << std::setw(16) << s.loss_of_contact[j] * 1e3 << "\n";
+    if (j % 2 == 1 && s.in_window[j] == 0) outside += (outside.empty() ? "" : ", ") + std::to_string(j / 2 + 1);
+  }
+  if (!outside.empty())
+    std::cerr << "warning: wheelset(s) " << outside << " never entered the summary window [" << s.window_start
+              << ", " << s.window_end << "] m: their extremes are missing (nan; /summary/in_window = 0)\n";
   std::cout << "largest rail displacement under a wheel: " << s.max_rail_displacement * 1e3 << " mm\n"
             << "largest pad force: " << s.max_pad_force / 1e3 << " kN (sleeper " << s.max_pad_force_sleeper
             << ")\nlargest ballast force: " << s.max_ballast_force / 1e3 << " kN (sleeper "

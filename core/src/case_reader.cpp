@@ -546,9 +546,14 @@ RailSettings read_rail(Tab t) {
   }
   if (r.shear_coefficient && *r.shear_coefficient > 1.0)
     t.check(false, "shear_coefficient", "in (0, 1]", *r.shear_coefficient, kDimensionless);
+  r.poisson_ratio = t.quantity_opt("poisson_ratio", kDimensionless);
+  if (r.poisson_ratio)
+    t.check(*r.poisson_ratio > -1.0 && *r.poisson_ratio <= 0.5, "poisson_ratio", "in (-1, 0.5]",
+            *r.poisson_ratio, kDimensionless);
   r.damping = read_damping(t, r.damping);
   r.max_frequency = t.quantity("max_frequency", kFrequency, r.max_frequency);
-  t.positive("max_frequency", r.max_frequency, kFrequency);
+  t.check(r.max_frequency > 0.0 && r.max_frequency <= kMaxModeFrequency, "max_frequency", "in (0, 20000]",
+          r.max_frequency, kFrequency);
   r.static_correction = t.boolean("static_correction", r.static_correction);
   t.finish();
   return r;
@@ -577,11 +582,13 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
   }
   t.check(s.shear_coefficient <= 1.0, "shear_coefficient", "in (0, 1]", s.shear_coefficient,
           kDimensionless);
+  t.check(s.max_frequency <= kMaxModeFrequency, "max_frequency", "in (0, 20000]", s.max_frequency, kFrequency);
   s.damping = read_damping(t, def.damping);
   const long long bed = t.integer("bed_points", def.bed_points);
-  if (bed < 1 || bed > 10000)
-    t.problem("bed_points", "expected an integer in 1..10000, got " + std::to_string(bed));
-  s.bed_points = static_cast<int>(std::clamp<long long>(bed, 1, 10000));
+  if (bed < 1 || bed > kMaxBedPoints)
+    t.problem("bed_points", "expected an integer in 1.." + std::to_string(kMaxBedPoints) + ", got " +
+                                std::to_string(bed));
+  s.bed_points = static_cast<int>(std::clamp<long long>(bed, 1, kMaxBedPoints));
   s.support = t.choice("support", {SupportKind::uniform, SupportKind::rail_seats}, def.support);
   // Rigid sleeper (SPEC §3: bounce and roll): by default the uniform bar, m = ρAL, J = mL²/12.
   const double bar_mass = s.density * s.area * s.length;
@@ -874,6 +881,15 @@ struct CaseReader {
     if (r) t.positive("profile_radius", *r, kLength);
     return r.value_or(0.0);
   }
+  /// The wheel's steel for the Hertz contact (defaults: kSteelYoungsModulus, kSteelPoissonRatio).
+  template <typename Wheel>
+  void wheel_material(Tab& t, Wheel& w) {
+    w.youngs_modulus = t.quantity("youngs_modulus", kPressure, kSteelYoungsModulus);
+    t.positive("youngs_modulus", w.youngs_modulus, kPressure);
+    w.poisson_ratio = t.quantity("poisson_ratio", kDimensionless, kSteelPoissonRatio);
+    t.check(w.poisson_ratio > -1.0 && w.poisson_ratio <= 0.5, "poisson_ratio", "in (-1, 0.5]", w.poisson_ratio,
+            kDimensionless);
+  }
   double radius_req(Tab& t) {
     const double r = t.quantity_req("radius", kLength);
     if (t.has("radius")) t.positive("radius", r, kLength);
@@ -945,6 +961,7 @@ struct CaseReader {
       }
       w.radius = radius_req(wt);
       w.profile_radius = profile_radius(wt);
+      wheel_material(wt, w);
       w.roll_inertia = inertia_opt(wt, "roll_inertia");
       w.load = load(wt);
       wt.finish(" (for vehicle type " + in_quotes(to_string(v.type)) + ")");
@@ -999,6 +1016,7 @@ struct CaseReader {
         s.x = w.quantity("x", kLength, 0.0);
         s.radius = radius_req(w);
         s.profile_radius = profile_radius(w);
+        wheel_material(w, s);
         s.load = load(w);
         w.finish();
         v.wheelsets.push_back(std::move(s));

@@ -1,7 +1,13 @@
 #include "trackdyn/core/model_builder.hpp"
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "trackdyn/contact/force_curve.hpp"
@@ -30,6 +36,29 @@ constexpr double kKernelTaperStart = 0.6;
 modes::BeamTheory to_modes(BeamTheory t) {
   return t == BeamTheory::euler_bernoulli ? modes::BeamTheory::kEulerBernoulli
                                           : modes::BeamTheory::kTimoshenko;
+}
+
+modes::BeamSection resolve_rail_section(const RailSettings& r) {
+  const modes::RailProfile& prof = modes::rail_profile(r.profile);
+  modes::BeamSection rs;
+  rs.youngs_modulus = r.youngs_modulus.value_or(kSteelYoungsModulus);
+  rs.shear_modulus = r.shear_modulus.value_or(kSteelShearModulus);
+  rs.density = r.density.value_or(7850.0);
+  rs.area = r.area.value_or(prof.area);
+  rs.second_moment = r.second_moment.value_or(prof.second_moment);
+  rs.shear_coefficient = r.shear_coefficient.value_or(prof.shear_coefficient);
+  return rs;
+}
+
+modes::BeamSection sleeper_section(const SleeperSettings& s) {
+  modes::BeamSection sec;
+  sec.youngs_modulus = s.youngs_modulus;
+  sec.shear_modulus = s.shear_modulus;
+  sec.density = s.density;
+  sec.area = s.area;
+  sec.second_moment = s.second_moment;
+  sec.shear_coefficient = s.shear_coefficient;
+  return sec;
 }
 
 ModalCoefficients modal_coefficients(const Eigen::VectorXd& omega, const DampingSettings& d,
@@ -85,13 +114,7 @@ SleeperType make_sleeper_type(const SleeperSettings& s, double rail_distance, do
     t.gravity[0] = kGravity * std::sqrt(mass);
     return t;
   }
-  modes::BeamSection sec;
-  sec.youngs_modulus = s.youngs_modulus;
-  sec.shear_modulus = s.shear_modulus;
-  sec.density = s.density;
-  sec.area = s.area;
-  sec.second_moment = s.second_moment;
-  sec.shear_coefficient = s.shear_coefficient;
+  const modes::BeamSection sec = sleeper_section(s);
   const modes::FreeFreeBeam beam(sec, s.length, modes::BeamTheory::kTimoshenko, s.max_frequency);
   const int n = beam.size();
   t.mass = s.density * s.area * s.length;
@@ -203,16 +226,164 @@ vehicle::VehicleDescription make_vehicle(const VehicleSettings& v, double rail_d
   throw InputError("vehicle.type: unknown");
 }
 
-double wheel_radius_of(const VehicleSettings& v, double* profile_radius) {
-  if (v.type == VehicleType::bodies) {
-    *profile_radius = v.wheelsets.empty() ? 0.0 : v.wheelsets.front().profile_radius;
-    return v.wheelsets.empty() ? 0.46 : v.wheelsets.front().radius;
+int bed_points_of(const SleeperSettings& s) { return s.support == SupportKind::rail_seats ? 2 : s.bed_points; }
+
+std::string bytes_text(double b) {
+  std::ostringstream os;
+  os.precision(3);
+  if (b >= 1e9) os << b / 1e9 << " GB";
+  else os << b / 1e6 << " MB";
+  return os.str();
+}
+
+std::string count_text(double n) {
+  std::ostringstream os;
+  os.precision(3);
+  os << n;
+  return os.str();
+}
+
+/// InputError when the estimated memory exceeds what the machine has, naming the key behind the largest part.
+void check_memory(const Case& c, const SizeEstimate& e) {
+  const double have = available_memory();
+  if (!(e.memory_bytes() > have)) return;
+  // The key that drives the largest part: rail modes (mode table, Jacobian, seat shapes), sleeper modes or bed
+  // points (Jacobian, bed shapes), or the samples kept for the summary.
+  std::string key = "rail.max_frequency";
+  if (e.buffer_bytes > e.mode_table_bytes + e.jacobian_bytes + e.model_bytes) {
+    key = "simulation.output_rate";
+  } else if (e.mode_table_bytes < e.jacobian_bytes + e.model_bytes) {
+    // the unknowns each part adds (bed points without a node state weigh about a tenth of a mode)
+    const double rail = 2.0 * e.rail_modes, sleeper = e.sleeper_modes, bed = std::max(e.nodes, 0.1 * e.bed_points);
+    if (sleeper > rail && sleeper >= bed) key = "sleeper.max_frequency";
+    else if (bed > rail) key = "sleeper.bed_points";
   }
-  *profile_radius = v.wheelset->profile_radius;
-  return v.wheelset->radius;
+  std::ostringstream os;
+  os << "the model would need about " << bytes_text(e.memory_bytes()) << " of memory (rail mode table "
+     << bytes_text(e.mode_table_bytes) << ", static Jacobian " << bytes_text(e.jacobian_bytes) << " for "
+     << count_text(e.static_unknowns) << " unknowns, model and workspace " << bytes_text(e.model_bytes)
+     << ", summary series " << bytes_text(e.buffer_bytes) << "; " << count_text(e.rail_modes)
+     << " modes per rail, " << count_text(e.sleeper_modes) << " sleeper modes, " << count_text(e.bed_points)
+     << " bed points), more than the " << bytes_text(have) << " available";
+  throw InputError({{c.path, 0, 0, key, os.str()}});
 }
 
 }  // namespace
+
+namespace {
+/// A "Name: value kB" line of a /proc file [bytes]; nullopt when absent.
+std::optional<double> proc_kb(const char* file, const std::string& key) {
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    if (line.compare(0, key.size(), key) != 0) continue;
+    std::istringstream value(line.substr(key.size()));
+    double kb = 0;
+    if (value >> kb) return kb * 1024.0;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+double available_memory() {
+  double have = std::numeric_limits<double>::infinity();
+  if (const std::optional<double> kb = proc_kb("/proc/meminfo", "MemAvailable:")) {
+    have = *kb;
+  } else {
+    const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0) have = static_cast<double>(pages) * static_cast<double>(page);
+  }
+  // An address-space limit (ulimit -v) binds first: what is left of it after what this process already maps.
+  struct rlimit lim {};
+  if (getrlimit(RLIMIT_AS, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+    have = std::min(have, static_cast<double>(lim.rlim_cur) - proc_kb("/proc/self/status", "VmSize:").value_or(0.0));
+  return std::max(have, 0.0);
+}
+
+double free_disk(const std::string& path) {
+  const std::string::size_type slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  double free = std::numeric_limits<double>::infinity();
+  struct statvfs fs {};
+  if (statvfs(dir.c_str(), &fs) == 0) free = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  // A file-size limit (ulimit -f) binds first.
+  struct rlimit lim {};
+  if (getrlimit(RLIMIT_FSIZE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY)
+    free = std::min(free, static_cast<double>(lim.rlim_cur));
+  return free;
+}
+
+void check_output_fits(const Case& c, const SizeEstimate& est, const std::string& path) {
+  const double free = free_disk(path);
+  if (!(est.output_bytes > free)) return;
+  throw InputError({{c.path, 0, 0, "simulation.output_rate",
+                     "the run file " + path + " would take about " + bytes_text(est.output_bytes) + " (" +
+                         count_text(est.samples) + " samples, uncompressed), more than the " + bytes_text(free) +
+                         " free there"}});
+}
+
+SizeEstimate estimate_size(const Case& c) {
+  constexpr double kDouble = sizeof(double);
+  SizeEstimate e;
+  const modes::BeamSection rs = resolve_rail_section(c.rail);
+  const modes::BeamTheory theory = to_modes(c.rail.theory);
+  const double length = rail_length(c.track, c.sections);
+  const modes::ModeCountEstimate rail = modes::estimate_modes(rs, length, theory, c.rail.max_frequency);
+  e.rail_modes = std::ceil(rail.modes);
+  double ns = 0, nodes = 0, shapes = 0;
+  for (std::size_t s = 0; s < c.sections.size(); ++s) {
+    const SleeperSettings& st = sleeper_of(c, s);
+    const double n = st.model == SleeperModel::rigid
+                         ? 2.0
+                         : std::ceil(modes::estimate_modes(sleeper_section(st), st.length,
+                                                           modes::BeamTheory::kTimoshenko, st.max_frequency)
+                                         .modes);
+    const double nb = bed_points_of(st), count = c.sections[s].sleepers;
+    ns += count;
+    e.sleeper_modes += count * n;
+    e.bed_points += count * nb;
+    if (c.sections[s].usp) nodes += count * nb;
+    shapes += (5.0 + nb) * n * 2.0;  // seat, moment and bed shapes and their transposes, per type (at most)
+  }
+  double nw = 0, bodies = 0, np = static_cast<double>(c.probes.size());
+  for (const VehicleSettings& v : c.vehicles) {
+    const int w = wheelset_count(v);
+    nw += w;
+    bodies += v.type == VehicleType::bodies ? static_cast<double>(v.bodies.size() + v.wheelsets.size())
+              : v.type == VehicleType::car  ? 7.0
+              : v.type == VehicleType::bogie ? 3.0
+                                              : 1.0;
+  }
+  const double nd = 3.0 * bodies;  // bounce, pitch and roll at most
+  e.nodes = nodes;
+  e.state = 4.0 * e.rail_modes + 2.0 * e.sleeper_modes + nodes + 2.0 * nd;
+  e.static_unknowns = 2.0 * e.rail_modes + e.sleeper_modes + nodes + nd;
+  // ModeTable: max(4, L k / 0.25) intervals, 4 values per mode and node.
+  const double k = std::max(rail.max_wavenumber, 1.0 / length);
+  e.mode_table_bytes = (std::max(4.0, std::ceil(length * k / 0.25)) + 1.0) * e.rail_modes * 4.0 * kDouble;
+  e.jacobian_bytes = 2.0 * e.static_unknowns * e.static_unknowns * kDouble;
+  // Rail shapes at the seats (model, and twice in receptance), at the wheels (value and slope) and the probes;
+  // sleeper shapes; about 40 state-sized vectors (workspace, integrator stages, static solver, scaled copies);
+  // each bed point's support data (~80 bytes with its node index).
+  e.model_bytes = (e.rail_modes * (3.0 * ns + 2.0 * nw + np) + shapes + 40.0 * e.state) * kDouble +
+                  80.0 * e.bed_points;
+  const double per_sample = 2.0 + 2.0 * nd + 6.0 * nw + 12.0 * ns + 3.0 * np;  // Recorder's series
+  if (c.simulation.analysis == Analysis::dynamic) {
+    // "auto" start and end: within end_clearance of the rail ends (an upper bound: the vehicle's length is less)
+    const double duration = (c.simulation.end.value_or(length - c.track.end_clearance) -
+                             c.simulation.start.value_or(c.track.end_clearance)) /
+                            c.simulation.speed;
+    e.steps = std::ceil(std::max(duration, 0.0) / c.simulation.time_step);
+    e.samples = std::floor(std::max(duration, 0.0) * c.simulation.output_rate) + 1.0;
+  } else {
+    const double span = c.simulation.end.value_or(length - c.track.end_clearance) -
+                        c.simulation.start.value_or(c.track.end_clearance);
+    e.steps = std::floor(std::max(span, 0.0) / c.simulation.static_step) + 1.0;
+    e.samples = e.steps;
+  }
+  e.buffer_bytes = e.samples * (2.0 * nw + 1.0) * kDouble;
+  e.output_bytes = e.samples * per_sample * kDouble;
+  return e;
+}
 
 Model track_alone(const Model& m) {
   Model track = m;
@@ -230,15 +401,24 @@ BuiltModel build_model(const Case& c) {
     problems.push_back({c.path, 0, 0, key, msg});
   };
 
+  // Sizes first: a case that cannot fit the machine is refused before anything large is allocated.
+  info.size = estimate_size(c);
+  {
+    const SizeEstimate& e = info.size;
+    if (e.steps > kMaxSteps)
+      problem(c.simulation.analysis == Analysis::dynamic ? "simulation.time_step" : "simulation.static_step",
+              "the run would take " + count_text(e.steps) + " steps, more than the limit of " +
+                  count_text(kMaxSteps) + " (check simulation.speed, start and end)");
+    if (e.samples > kMaxSamples)
+      problem("simulation.output_rate", "the run would write " + count_text(e.samples) +
+                                            " samples, more than the limit of " + count_text(kMaxSamples));
+    if (!problems.empty()) throw InputError(problems);
+    check_memory(c, e);
+  }
+
   // Rail section: the profile, then explicit values (SPEC §4 [rail]).
   const modes::RailProfile& prof = modes::rail_profile(c.rail.profile);
-  modes::BeamSection rs;
-  rs.youngs_modulus = c.rail.youngs_modulus.value_or(210e9);
-  rs.shear_modulus = c.rail.shear_modulus.value_or(81e9);
-  rs.density = c.rail.density.value_or(7850.0);
-  rs.area = c.rail.area.value_or(prof.area);
-  rs.second_moment = c.rail.second_moment.value_or(prof.second_moment);
-  rs.shear_coefficient = c.rail.shear_coefficient.value_or(prof.shear_coefficient);
+  const modes::BeamSection rs = resolve_rail_section(c.rail);
   info.rail_section = rs;
   info.rail_theory = to_modes(c.rail.theory);
   info.rail_head_radius = c.rail.head_radius.value_or(prof.head_radius);
@@ -362,27 +542,62 @@ BuiltModel build_model(const Case& c) {
   // Vehicle (a train of one or more) and contact.
   std::vector<vehicle::VehicleDescription> vehicles;
   std::vector<double> offsets;
-  for (const VehicleSettings& v : c.vehicles) {
+  // Per body of the (train) description, in its order: the vehicle and the wheelset table it came from, so that
+  // each wheelset of the model gets its own vehicle's contact law and its own radius and steel.
+  struct WheelSource {
+    std::size_t vehicle = 0;
+    double radius = 0, profile_radius = 0, youngs_modulus = 0, poisson_ratio = 0;
+  };
+  std::vector<WheelSource> wheel_of_body;
+  for (std::size_t i = 0; i < c.vehicles.size(); ++i) {
+    const VehicleSettings& v = c.vehicles[i];
     vehicles.push_back(make_vehicle(v, c.track.rail_distance));
     offsets.push_back(v.offset);
+    std::size_t n = 0;  // wheelset bodies so far: the bodies form appends [[vehicle.wheelset]] in order
+    for (const vehicle::Body& b : vehicles.back().bodies) {
+      WheelSource w;
+      w.vehicle = i;
+      if (b.is_wheelset && v.type == VehicleType::bodies) {
+        const WheelsetSettings& ws = v.wheelsets[n++];
+        w = {i, ws.radius, ws.profile_radius, ws.youngs_modulus, ws.poisson_ratio};
+      } else if (b.is_wheelset) {
+        w = {i, v.wheelset->radius, v.wheelset->profile_radius, v.wheelset->youngs_modulus,
+             v.wheelset->poisson_ratio};
+      }
+      wheel_of_body.push_back(w);
+    }
   }
   const vehicle::VehicleDescription desc =
       vehicles.size() == 1 ? vehicles.front() : vehicle::make_train(vehicles, offsets);
   m.vehicle = std::make_shared<vehicle::VehicleModel>(desc);
-  const VehicleSettings& v0 = c.vehicles.front();
-  if (v0.contact.model == ContactModel::linear) {
-    m.contact.model = contact::ContactModel::kLinear;
-    if (!v0.contact.constant) problem("vehicle.contact.constant", "the linear contact needs a stiffness [N/m]");
-    m.contact.linear.stiffness = v0.contact.constant.value_or(1.0);
-  } else {
-    m.contact.model = contact::ContactModel::kHertz;
-    double profile_radius = 0;
-    const double radius = wheel_radius_of(v0, &profile_radius);
-    m.contact.hertz.constant =
-        v0.contact.constant.value_or(contact::hertz_constant(
-            rs.youngs_modulus, 0.3, radius,
-            profile_radius > 0 ? profile_radius : std::numeric_limits<double>::infinity(),
-            info.rail_head_radius));
+  // The rail's Poisson ratio: given, or that of isotropic steel with the rail's own E and G (case.hpp).
+  const double rail_nu = c.rail.poisson_ratio.value_or(rs.youngs_modulus / (2.0 * rs.shear_modulus) - 1.0);
+  if (!(rail_nu > -1.0 && rail_nu <= 0.5))
+    problem("rail.poisson_ratio", "E / (2 G) - 1 = " + std::to_string(rail_nu) +
+                                      " from rail.youngs_modulus and rail.shear_modulus is not in (-1, 0.5]; "
+                                      "give rail.poisson_ratio");
+  m.contact.resize(static_cast<std::size_t>(m.vehicle->num_wheelsets()));
+  for (int k = 0; k < m.vehicle->num_wheelsets(); ++k) {
+    const WheelSource& w = wheel_of_body[static_cast<std::size_t>(m.vehicle->wheelset_body(k))];
+    const ContactSettings& cs = c.vehicles[w.vehicle].contact;
+    const std::string key = c.vehicles.size() == 1 ? std::string("vehicle.contact")
+                                                   : "train.vehicle[" + std::to_string(w.vehicle + 1) + "].contact";
+    contact::WheelRailContact& law = m.contact[static_cast<std::size_t>(k)];
+    if (cs.model == ContactModel::linear) {
+      law.model = contact::ContactModel::kLinear;
+      if (!cs.constant) problem(key + ".constant", "the linear contact needs a stiffness [N/m]");
+      law.linear.stiffness = cs.constant.value_or(1.0);
+    } else {
+      law.model = contact::ContactModel::kHertz;
+      if (cs.constant) {
+        law.hertz.constant = *cs.constant;
+      } else if (rail_nu > -1.0 && rail_nu <= 0.5) {
+        law.hertz.constant = contact::hertz_constant(
+            {w.youngs_modulus, w.poisson_ratio}, {rs.youngs_modulus, rail_nu}, w.radius,
+            w.profile_radius > 0 ? w.profile_radius : std::numeric_limits<double>::infinity(),
+            info.rail_head_radius);
+      }
+    }
   }
   m.gravity = c.simulation.gravity;
   m.speed = c.simulation.analysis == Analysis::dynamic ? c.simulation.speed : 0.0;
@@ -406,6 +621,12 @@ BuiltModel build_model(const Case& c) {
     problem("simulation.end", "the run ends (" + std::to_string(info.end) + " m) before it starts (" +
                                   std::to_string(info.start) + " m): the rails are too short for the vehicle");
   m.x_start = info.start;
+  info.window_start = c.summary.window_start.value_or(info.start + 3.0);
+  info.window_end = c.summary.window_end.value_or(info.end);
+  for (int k = 0; k < nw; ++k) {  // wheelset k runs over [start, end] + its (<= 0) offset
+    const double xk = m.vehicle->wheelset_x(k);
+    info.enters_window.push_back(info.start + xk <= info.window_end && info.end + xk >= info.window_start);
+  }
 
   // Excitation.
   for (const Irregularity& irr : c.irregularities) {
@@ -430,9 +651,15 @@ BuiltModel build_model(const Case& c) {
       e.x0 = info.start + m.vehicle->wheelset_x(d.wheelset) + d.angle * m.vehicle->wheelset_radius(d.wheelset);
       for (int r = 0; r < 2; ++r) {
         if (d.wheel != RailSelection::both && static_cast<int>(d.wheel) != r) continue;
-        if (d.shape == WheelDefectShape::flat)
-          e.wheel[r].add(contact::WheelFlat{d.length, d.depth, d.rounded, m.vehicle->wheelset_radius(d.wheelset)});
-        else
+        if (d.shape == WheelDefectShape::flat) {
+          const contact::WheelFlat flat{d.length, d.depth, d.rounded, m.vehicle->wheelset_radius(d.wheelset)};
+          // The flat must fit on its wheel (a chord < 2 R, an arc < 2 pi R): the reader cannot check it, it
+          // does not know the wheelset's radius.
+          const std::vector<std::string> bad = flat.validate();
+          for (const std::string& msg : bad) problem("", msg);
+          if (bad.empty()) e.wheel[r].add(flat);
+          if (!bad.empty()) break;  // once per defect, not per wheel
+        } else
           e.wheel[r].add(contact::load_wheel_profile_csv(d.file));
       }
     }
@@ -449,12 +676,20 @@ BuiltModel build_model(const Case& c) {
   m.layout = StateLayout(nr, q_offset, node, m.vehicle->num_dofs());
 
   // Voids given in the self-weight state: find each hanging sleeper's sag under the track's own weight with
-  // its support removed, then put the ballast surface that far below it (SPEC §2, gap_reference).
+  // its support removed, then put the ballast surface that far below it (SPEC §2, gap_reference). Voids given in
+  // the weightless state: their clearance under self-weight is gap - sag at each bed point while the sleeper
+  // hangs free (the open solve is then the true state), and from a solve with the real gaps where it touches.
   info.gap_weightless.assign(ns, 0.0);
   info.gap_self_weight.assign(ns, 0.0);
-  bool any_self = false;
-  for (int i = 0; i < ns; ++i) any_self = any_self || (hanging[i] && reference[i] == GapReference::self_weight);
-  if (any_self && m.gravity) {
+  auto bed_z = [&](const Model& track, const State& x, int i, std::size_t b) {
+    const SleeperSite& site = m.sleepers[static_cast<std::size_t>(i)];
+    const SleeperType& type = m.sleeper_types[site.type];
+    const auto q = x.segment(track.layout.sleeper_q() + site.q_offset, type.size());
+    return type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
+  };
+  bool any_hanging = false, weightless_touch = false;
+  for (int i = 0; i < ns; ++i) any_hanging = any_hanging || hanging[i];
+  if (any_hanging && m.gravity) {
     Model track = track_alone(m);
     for (int i = 0; i < ns; ++i)
       if (hanging[i])
@@ -463,14 +698,29 @@ BuiltModel build_model(const Case& c) {
     State x = State::Zero(track.layout.size());
     solve_static(track, ws, x, 0.0);
     for (int i = 0; i < ns; ++i) {
-      if (!hanging[i] || reference[i] != GapReference::self_weight) continue;
+      if (!hanging[i]) continue;
       SleeperSite& site = m.sleepers[i];
-      const SleeperType& type = m.sleeper_types[site.type];
-      const auto q = x.segment(track.layout.sleeper_q() + site.q_offset, type.size());
+      double mean = 0;
       for (std::size_t b = 0; b < site.bed.size(); ++b) {
-        const double sag = type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
-        site.bed[b].gap = clearance[i] + sag;
+        const double sag = bed_z(track, x, i, b);
+        if (reference[i] == GapReference::self_weight) site.bed[b].gap = clearance[i] + sag;
+        weightless_touch = weightless_touch || (reference[i] == GapReference::weightless && sag >= clearance[i]);
+        mean += site.bed[b].gap - sag;
       }
+      info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
+    }
+  }
+  if (weightless_touch) {  // some weightless void closes under self-weight: the track with its real gaps
+    const Model track = track_alone(m);
+    Workspace ws(track);
+    State x = State::Zero(track.layout.size());
+    solve_static(track, ws, x, 0.0);
+    for (int i = 0; i < ns; ++i) {
+      if (!hanging[i] || reference[i] != GapReference::weightless) continue;
+      const SleeperSite& site = m.sleepers[i];
+      double mean = 0;
+      for (std::size_t b = 0; b < site.bed.size(); ++b) mean += std::max(0.0, site.bed[b].gap - bed_z(track, x, i, b));
+      info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
     }
   }
   for (int i = 0; i < ns; ++i) {
@@ -479,13 +729,8 @@ BuiltModel build_model(const Case& c) {
     double mean = 0;
     for (const auto& p : site.bed) mean += p.gap;
     mean /= static_cast<double>(site.bed.size());
-    if (reference[i] == GapReference::self_weight && m.gravity) {
-      info.gap_self_weight[i] = clearance[i];
-      info.gap_weightless[i] = mean;
-    } else {
-      info.gap_weightless[i] = clearance[i];
-      info.gap_self_weight[i] = clearance[i];  // replaced by `check` after a self-weight solve
-    }
+    info.gap_weightless[i] = mean;
+    if (reference[i] == GapReference::self_weight || !m.gravity) info.gap_self_weight[i] = clearance[i];
   }
   return out;
 }

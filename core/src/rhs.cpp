@@ -224,11 +224,12 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
           r_eff -= w.near_k[i - i0] * w.near_r[i - i0] * w.near_r[i - i0];
         }
         double delta, force;
-        if (m_.contact.model == contact::ContactModel::kHertz) {
-          delta = series_hertz_compression(delta_c, m_.contact.hertz.constant, r_eff);
-          force = m_.contact.hertz.force(delta);
+        const contact::WheelRailContact& law = m_.contact[static_cast<std::size_t>(k)];
+        if (law.model == contact::ContactModel::kHertz) {
+          delta = series_hertz_compression(delta_c, law.hertz.constant, r_eff);
+          force = law.hertz.force(delta);
         } else {
-          const double kc = m_.contact.linear.stiffness;
+          const double kc = law.linear.stiffness;
           force = kc * delta_c / (1.0 + kc * r_eff);
           delta = force / kc;
         }
@@ -350,7 +351,7 @@ double mechanical_energy(const Model& m, const Workspace& ws, const State& x) {
     e += veh.kinetic_energy(v) + veh.potential_energy(q);
     for (int j = 0; j < 2 * m.num_wheelsets(); ++j) {
       const double f = ws.contact_force[j];
-      if (m.contact.model == contact::ContactModel::kLinear)
+      if (m.contact[static_cast<std::size_t>(j / 2)].model == contact::ContactModel::kLinear)
         e += 0.5 * f * ws.delta_m[j];  // the wheel's share of the linear network (Clapeyron)
       else  // Hertz: ∫ C δ^{3/2} dδ = (2/5) F δ, plus the residual springs' share (approximate with cross terms)
         e += 0.4 * f * std::max(ws.delta[j], 0.0) + 0.5 * f * (ws.delta_m[j] - ws.delta[j]);

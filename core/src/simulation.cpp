@@ -131,6 +131,7 @@ class SummaryTracker {
     s_.max_force.assign(n, -std::numeric_limits<double>::infinity());
     s_.min_force.assign(n, std::numeric_limits<double>::infinity());
     s_.loss_of_contact.assign(n, 0.0);
+    s_.in_window.assign(n, 0.0);
     s_.window_start = w0;
     s_.window_end = w1;
   }
@@ -143,6 +144,7 @@ class SummaryTracker {
       for (int r = 0; r < 2; ++r) {
         const int j = 2 * k + r;
         const double f = ws.contact_force[j];
+        s_.in_window[j] += 1.0;
         s_.max_force[j] = std::max(s_.max_force[j], f);
         s_.min_force[j] = std::min(s_.min_force[j], f);
         if (f <= 0.0) s_.loss_of_contact[j] += dt;
@@ -163,6 +165,24 @@ class SummaryTracker {
     }
   }
   RunSummary& summary() { return s_; }
+  /// The extremes, with those of wheels that never entered the window missing (NaN) instead of +-inf.
+  RunSummary result() const {
+    RunSummary s = s_;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    bool any = false;
+    for (std::size_t j = 0; j < s.in_window.size(); ++j) {
+      any = any || s.in_window[j] > 0;
+      if (s.in_window[j] > 0) continue;
+      s.max_force[j] = s.min_force[j] = s.loss_of_contact[j] = kNaN;
+      if (j < s.max_force_filtered.size()) s.max_force_filtered[j] = s.min_force_filtered[j] = kNaN;
+    }
+    if (!any) s.max_rail_displacement = s.max_pad_force = s.max_ballast_force = kNaN;
+    // the filtered extremes come from the samples: a window shorter than a sample interval may hold none
+    for (std::vector<double>* v : {&s.max_force_filtered, &s.min_force_filtered})
+      for (double& x : *v)
+        if (std::isinf(x)) x = kNaN;
+    return s;
+  }
 
  private:
   const Model& m_;
@@ -187,12 +207,18 @@ void write_summary(H5Writer& h5, const RunSummary& s, int nw) {
     h5.write("/summary/min_force_filtered", s.min_force_filtered, shape, "N");
   }
   h5.write("/summary/loss_of_contact", s.loss_of_contact, shape, "s");
+  h5.write("/summary/in_window", s.in_window, shape, "1 (steps)");
+  h5.set_attribute("/summary/in_window", "meaning",
+                   "steps each wheel spent inside /summary/window; 0: it never entered it and its extremes are NaN "
+                   "(missing)");
   h5.write("/summary/max_rail_displacement", s.max_rail_displacement, "m");
   h5.write("/summary/max_pad_force", s.max_pad_force, "N");
-  h5.write("/summary/max_pad_force_sleeper", static_cast<double>(s.max_pad_force_sleeper), "1 (1-based)");
-  h5.write("/summary/max_ballast_force", s.max_ballast_force, "N");
-  h5.write("/summary/max_ballast_force_sleeper", static_cast<double>(s.max_ballast_force_sleeper),
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();  // sleeper 0: no wheelset in the window
+  h5.write("/summary/max_pad_force_sleeper", s.max_pad_force_sleeper > 0 ? s.max_pad_force_sleeper : kNaN,
            "1 (1-based)");
+  h5.write("/summary/max_ballast_force", s.max_ballast_force, "N");
+  h5.write("/summary/max_ballast_force_sleeper",
+           s.max_ballast_force_sleeper > 0 ? s.max_ballast_force_sleeper : kNaN, "1 (1-based)");
   h5.write("/summary/window", std::vector<double>{s.window_start, s.window_end}, "m");
 }
 
@@ -395,6 +421,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
 
   std::unique_ptr<H5Writer> h5;
   if (!options.output.empty()) {
+    check_output_fits(c, info.size, options.output);
     h5 = std::make_unique<H5Writer>(options.output);
     write_case_header(*h5, c);
     h5->write_strings("/vehicle/dof_names", m.vehicle->dof_names());
@@ -428,8 +455,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   const State x_static = x;
   if (c.simulation.initial == InitialState::rest) x.setZero();
 
-  const double w0 = c.summary.window_start.value_or(info.start + 3.0);
-  const double w1 = c.summary.window_end.value_or(info.end);
+  const double w0 = info.window_start, w1 = info.window_end;
   SummaryTracker tracker(m, w0, w1);
   std::vector<double> force_history;  // for the filtered extremes
   std::vector<double> force_x;
@@ -525,7 +551,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     throw;
   }
   if (progress) std::fprintf(stderr, "\n");
-  RunSummary s = tracker.summary();
+  RunSummary s = tracker.result();
   s.static_force = static_force;
   s.status = status;
   s.steps = steps;

@@ -41,9 +41,10 @@ StabilityEstimate estimate_stability(const Model& m, double h) {
     const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
     for (int k = 0; k < m.num_wheelsets(); ++k) {
       const double f = std::max(loads[2 * k], 1.0);
-      const double kc = m.contact.model == contact::ContactModel::kHertz
-                            ? 1.5 * std::cbrt(m.contact.hertz.constant * m.contact.hertz.constant * f)
-                            : m.contact.linear.stiffness;
+      const contact::WheelRailContact& law = m.contact[static_cast<std::size_t>(k)];
+      const double kc = law.model == contact::ContactModel::kHertz
+                            ? 1.5 * std::cbrt(law.hertz.constant * law.hertz.constant * f)
+                            : law.linear.stiffness;
       const double k_series = kc / (1.0 + kc * m.rail.residual_flexibility);
       const double mw = m.vehicle->mass()[m.vehicle->body_dofs(m.vehicle->wheelset_body(k)).bounce];
       consider(std::sqrt(k_series / (0.5 * mw)), "wheel on the contact spring");

@@ -154,7 +154,9 @@ StaticResult solve_static(const Model& m, Workspace& ws, State& x, double t, con
   // stiffness at the mean static wheel load, k = C_H^(2/3) F^(1/3) (at delta = (F / C_H)^(2/3) both give F), and
   // the Hertz solve starts from there.
   const int nw = m.num_wheelsets();
-  if (m.contact.model == contact::ContactModel::kHertz && nw > 0) {
+  bool any_hertz = false;
+  for (const contact::WheelRailContact& law : m.contact) any_hertz = any_hertz || law.model == contact::ContactModel::kHertz;
+  if (any_hertz && nw > 0) {
     const Rhs rhs(m, ws);
     State dxdt(x.size());
     rhs(x, dxdt, t);
@@ -163,8 +165,11 @@ StaticResult solve_static(const Model& m, Workspace& ws, State& x, double t, con
       const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
       const double f = std::max(loads.mean(), 1.0);
       Model linear = m;
-      linear.contact.model = contact::ContactModel::kLinear;
-      linear.contact.linear.stiffness = std::cbrt(m.contact.hertz.constant * m.contact.hertz.constant * f);
+      for (contact::WheelRailContact& law : linear.contact) {
+        if (law.model != contact::ContactModel::kHertz) continue;
+        law.model = contact::ContactModel::kLinear;
+        law.linear.stiffness = std::cbrt(law.hertz.constant * law.hertz.constant * f);
+      }
       Workspace wl(linear);
       State trial = x;
       try {

@@ -23,6 +23,7 @@ struct CaseSummary {
   int wheelsets = 0;
   std::vector<double> static_force, max_force, min_force, overload, unload, loss_of_contact;
   std::vector<double> max_force_filtered, min_force_filtered;  ///< empty without summary.lowpass
+  std::vector<double> in_window;  ///< steps inside the window; 0: that wheel's extremes are missing (NaN)
   double max_rail_displacement = kNaN, max_pad_force = kNaN, max_pad_force_sleeper = kNaN;
   double max_ballast_force = kNaN, max_ballast_force_sleeper = kNaN;
 };
@@ -43,6 +44,8 @@ CaseSummary read_case_summary(const std::string& file) {
   auto per_wheel = [&](const char* name) {
     std::vector<double> v = read_dataset(file, std::string("/summary/") + name);
     if (v.size() != s.static_force.size()) throw OutputError(file + ": /summary/" + name + ": wrong size");
+    for (double& x : v)
+      if (std::isinf(x)) x = kNaN;  // an extreme never reached (files without in_window): missing, not a result
     return v;
   };
   s.max_force = per_wheel("max_force");
@@ -50,6 +53,7 @@ CaseSummary read_case_summary(const std::string& file) {
   s.overload = per_wheel("overload");
   s.unload = per_wheel("unload");
   s.loss_of_contact = per_wheel("loss_of_contact");
+  if (h5_object_exists(file, "/summary/in_window")) s.in_window = per_wheel("in_window");
   if (h5_object_exists(file, "/summary/max_force_filtered")) {
     s.max_force_filtered = per_wheel("max_force_filtered");
     s.min_force_filtered = per_wheel("min_force_filtered");
@@ -174,6 +178,7 @@ SummaryTable build_sweep_summary(const std::string& dir, const SweepSettings& sw
   one("max_ballast_force", "N", &CaseSummary::max_ballast_force);
   one("max_ballast_force_sleeper", "1 (1-based)", &CaseSummary::max_ballast_force_sleeper);
   per_wheel("loss_of_contact", "s", &CaseSummary::loss_of_contact);
+  per_wheel("in_window", "1 (steps)", &CaseSummary::in_window);
   {
     SummaryColumn c;
     c.name = "wall_time";

@@ -35,3 +35,4 @@ set_tests_properties(cli_receptance_bad_x_unit PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli_check_stiffness COMMAND ${td} check ${PROJECT_SOURCE_DIR}/cases/transition.toml)
 set_tests_properties(cli_check_stiffness PROPERTIES
   PASS_REGULAR_EXPRESSION "bridge: .*static track stiffness [0-9.]+ kN/mm.*\nSleepers:.*Run time: one right-hand side [0-9.]+ us")
+include(${CMAKE_CURRENT_SOURCE_DIR}/physics_limits.cmake)

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "approx.hpp"
 #include "fe_rail.hpp"
@@ -27,7 +28,8 @@ constexpr double kSagRel = 0.005;
 /// deflection) stays within 1 % of the self-weight clearance.
 constexpr double kOpenGapRel = 0.01;
 
-std::string hanging_case(const std::string& vehicle_start) {
+std::string hanging_case(const std::string& vehicle_start, const std::string& gap = "1 mm",
+                         const std::string& reference = "self-weight") {
   return std::string(R"(title = "hanging sleeper"
 [simulation]
 speed = "100 km/h"
@@ -50,8 +52,8 @@ pad = { stiffness = "120 kN/mm", damping = "15 kNs/m" }
 ballast = { stiffness = "180 kN/mm", damping = "60 kNs/m" }
 [[void]]
 sleepers = 10
-gap = "1 mm"
-gap_reference = "self-weight"
+gap = ")" + gap + R"("
+gap_reference = ")" + reference + R"("
 [vehicle]
 type = "wheelset"
 wheelset = { mass = "1.8 t", radius = "0.46 m", load = "150 kN" }
@@ -134,4 +136,30 @@ TEST_CASE("hanging sleeper: ballast force exactly zero while the gap is open", "
   INFO("steps open " << open << ", closed " << closed);
   CHECK(open > 0);
   CHECK(violations == 0);
+}
+
+TEST_CASE("hanging sleeper: a void given weightless, its self-weight clearance against the hand calculation",
+          "[verification]") {
+  // `check` printed the weightless gap as the self-weight clearance (issue 9, finding 7). Hanging free, the
+  // clearance is the gap less the sag; the sag is the hand (FE rail) number of the test above.
+  const double sag = hand_sag();
+  const int i = kHanging - 1;
+  {
+    const double gap = kGap + sag;  // [m]
+    std::ostringstream g;
+    g.precision(17);
+    g << gap * 1e3 << " mm";
+    const auto built = trackdyn::test::build(hanging_case("1.5 m", g.str(), "weightless"));
+    INFO("weightless gap " << gap << " m, self-weight clearance " << built.info.gap_self_weight[i] << " m");
+    CHECK_THAT(built.info.gap_weightless[i], trackdyn::test::WithinRel(gap, 1e-14));  // mm text to m: rounding
+    CHECK_THAT(built.info.gap_self_weight[i], trackdyn::test::WithinAbs(kGap, kSagRel * sag));
+  }
+  {
+    // A gap smaller than the sag closes under the track's weight: no clearance left.
+    std::ostringstream g;
+    g.precision(17);
+    g << 0.5 * sag * 1e3 << " mm";
+    const auto built = trackdyn::test::build(hanging_case("1.5 m", g.str(), "weightless"));
+    CHECK(built.info.gap_self_weight[i] == 0.0);
+  }
 }

@@ -18,11 +18,11 @@ from pin_support import first_wheel_summary, pin_errors, report, run
 
 SETS = ['void.*.gap="4 mm"', 'simulation.start="84 m"', 'simulation.end="100 m"']
 PINS = {
-    "static_force": 79706.24999999997,
-    "max_force": 108722.57600709434,
-    "min_force": 65592.58987993182,
-    "max_rail_displacement": 0.009947581511844572,
-    "max_ballast_force": 184834.13022126682,
+    "static_force": 79706.24999999953,
+    "max_force": 108722.58268547045,
+    "min_force": 65592.61458402936,
+    "max_rail_displacement": 0.009947582091505378,
+    "max_ballast_force": 184834.41962896986,
 }
 PIN_SLEEPER = 161  # 1-based sleeper of the largest ballast force
 GOOD, BAD = 140, 156

@@ -1,7 +1,8 @@
 // Regression pins of the bundled studies (VALIDATION.md "Published studies 1 and 2"): one reduced
 // run of each, the same code path as `trackdyn run` (core::read_case + core::run_case), summary
 // numbers compared with the values measured on 2026-12-13 with the build that ran the full study
-// drivers. Besides the pins, each test checks facts that hold independently of the pinned digits:
+// drivers, re-pinned on 2026-12-17 when the Hertz contact's default Poisson ratio became the rail
+// steel's E / (2 G) - 1 = 0.2963 instead of 0.3 (C_H -0.24 %; the pins moved by 1e-6 to 2e-5). Besides the pins, each test checks facts that hold independently of the pinned digits:
 // the static wheel force is the vehicle's weight share, and the sleeper with the largest ballast
 // force.
 #include <catch2/catch.hpp>
@@ -74,8 +75,8 @@ TEST_CASE("Insa et al. study, transition without USP, 300 km/h (reduced)", "[reg
   const auto s = run("cases/studies/insa/insa2012.toml",
                      {"simulation.speed=\"300 km/h\"", "simulation.start=\"40 m\"",
                       "summary.window=[\"43 m\", \"auto\"]"});
-  check_pin(s, Pin{83384.999999999767, 90057.828029483309, 77504.677033291839, 93054.933758862564,
-                   88, 0.00063179930256874702});
+  check_pin(s, Pin{83384.99999999984, 90056.263979749579, 77506.271097056509, 93055.836002495576,
+                   88, 0.0006317966882890989});
   // Independent of the pins: the static wheel force is the power head's weight shared by its 8
   // wheels, 68 t x 9.81 m/s^2 / 8 (cases/studies/insa/talgo350_power_head.toml), to the static
   // solver's residual.
@@ -86,8 +87,8 @@ TEST_CASE("Insa et al. study, transition without USP, 300 km/h (reduced)", "[reg
 // hold: the largest sleeper-ballast force is on the sleeper after the hanging one.
 TEST_CASE("Lundqvist & Dahlberg study, one sleeper hanging 1 mm, 90 m/s", "[regression]") {
   const auto s = run("cases/studies/lundqvist/hanging.toml", {});
-  check_pin(s, Pin{107357.4999999999, 122078.00285778524, 95565.655315957993, 125280.19174793766,
-                   21, 0.0018438095226828227});
+  check_pin(s, Pin{107357.50000000013, 122079.14184490836, 95563.822639222461, 125282.30716853609,
+                   21, 0.0018438126930501772});
   CHECK(s.max_ballast_force_sleeper == 21);
   // The static wheel force: half of the 200 kN dead load plus half the 1.5 t wheelset's weight.
   CHECK(close(s.static_force[0], 0.5 * (200e3 + 1.5e3 * kG), kStaticRel));
@@ -102,8 +103,8 @@ TEST_CASE("Lundqvist et al. study, abrupt stiffness step, 90 m/s (reduced)", "[r
        "section.t3.ballast.stiffness=\"35.4 kN/mm\"", "section.t4.ballast.stiffness=\"35.4 kN/mm\"",
        "section.t5.ballast.stiffness=\"35.4 kN/mm\"", "simulation.start=\"14 m\"",
        "simulation.end=\"30 m\"", "summary.window=[\"15 m\", \"auto\"]"});
-  check_pin(s, Pin{107357.50000000036, 122221.83498818248, 95335.332413258904, 104730.0049508329,
-                   31, 0.0027339956184055073});
+  check_pin(s, Pin{107357.50000000006, 122222.07463930052, 95335.060078144073, 104730.09900419528,
+                   31, 0.0027340047566476676});
   // The largest ballast force is on the last stiff sleeper before the step (31), as in the study's
   // figure.
   CHECK(s.max_ballast_force_sleeper == 31);

@@ -24,7 +24,7 @@ from trackdyn.table import read_summary_table  # noqa: E402
 
 # Per-case datasets of a run file's /summary and their summary-table columns; the comparison is bitwise (the
 # sweep's child is `trackdyn run`, and CSV numbers are written with shortest round-trip digits).
-PER_WHEEL = ["static_force", "max_force", "min_force", "overload", "unload", "loss_of_contact"]
+PER_WHEEL = ["static_force", "max_force", "min_force", "overload", "unload", "loss_of_contact", "in_window"]
 SCALARS = ["max_rail_displacement", "max_pad_force", "max_pad_force_sleeper", "max_ballast_force",
            "max_ballast_force_sleeper"]
 
@@ -104,10 +104,12 @@ def check_rows(path, n, expects):
         got = status.count(key.replace("_", " "))
         if (op == "=" and got != int(count)) or (op == ">=" and got < int(count)):
             fail(f"{path}: {got} rows with status '{key}', expected {op} {count}: {status}")
+    # a complete case has its static forces (its extremes may be missing: no wheelset in the summary window)
+    static = [c for c in t.columns if c == "static_force" or c.startswith("static_force.")]
     for i, s in enumerate(status):
-        finite = not math.isnan(float(t["max_rail_displacement"][i]))
+        finite = all(np.isfinite(np.asarray(t[c][i], dtype=float)).all() for c in static)
         if finite != (s == "complete"):
-            fail(f"{path}: row {i} status {s} but max_rail_displacement {t['max_rail_displacement'][i]}")
+            fail(f"{path}: row {i} status {s} but static_force {[t[c][i] for c in static]}")
     print(f"sweep_check: {path}: {n} unique rows, status {dict((s, status.count(s)) for s in set(status))}")
 
 

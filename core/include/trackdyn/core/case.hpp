@@ -63,6 +63,21 @@ struct DampingSettings {
       reference_spacing;  ///< for pinned-pinned [m], > 0; nullopt = first section's spacing
 };
 
+/// Rail steel (SPEC §4 [rail] defaults) and the default wheel steel. Isotropic elasticity has two constants:
+/// with E and G given, Poisson's ratio is ν = E / (2 G) − 1 = 0.2963, not an independent 0.3 (which with
+/// E = 210 GPa would need G = 80.8 GPa). One steel, one ν: the Timoshenko shear and the Hertz contact agree.
+constexpr double kSteelYoungsModulus = 210e9;  ///< [Pa]
+constexpr double kSteelShearModulus = 81e9;    ///< [Pa]
+constexpr double kSteelPoissonRatio = kSteelYoungsModulus / (2.0 * kSteelShearModulus) - 1.0;  ///< [-]
+
+/// Highest rail.max_frequency and sleeper.max_frequency [Hz]. Above about 5 kHz the rail's cross-section
+/// deforms (web bending, foot flapping) and no beam model holds; at 20 kHz the bending wavelength of 60E1
+/// (2 pi / b = 0.10 m) is shorter than the rail's height (0.172 m), and a 60 m rail carries some 1600 modes.
+constexpr double kMaxModeFrequency = 20e3;
+/// Most sleeper.bed_points: 1000 points on a 2.6 m sleeper are 2.6 mm apart, about 100 per bending wavelength of
+/// a concrete sleeper at 20 kHz (0.26 m); more refine nothing and multiply the support states.
+constexpr int kMaxBedPoints = 1000;
+
 /// Rail: a profile from the built-in library by name; explicit values override it (resolved by the
 /// lead).
 struct RailSettings {
@@ -75,8 +90,9 @@ struct RailSettings {
   std::optional<double> area;               ///< A [m^2], > 0
   std::optional<double> second_moment;      ///< I [m^4], > 0
   std::optional<double> shear_coefficient;  ///< κ [-], in (0, 1]
+  std::optional<double> poisson_ratio;      ///< ν [-] of the Hertz contact, in (−1, 0.5]; nullopt: E/(2G) − 1
   DampingSettings damping{0.01, DampingKind::constant, std::nullopt};
-  double max_frequency = 3000.0;  ///< modal truncation [Hz], > 0
+  double max_frequency = 3000.0;  ///< modal truncation [Hz], in (0, kMaxModeFrequency]
   bool static_correction = true;  ///< add the residual flexibility of the omitted modes (VALIDATION.md, statics)
 };
 
@@ -92,8 +108,8 @@ struct SleeperSettings {
   double second_moment = 1.184e-4;   ///< [m^4], > 0
   double shear_coefficient = 0.833;  ///< [-], in (0, 1]
   DampingSettings damping{0.02, DampingKind::constant, std::nullopt};
-  double max_frequency = 2000.0;  ///< [Hz], > 0
-  int bed_points = 20;            ///< Winkler bed points (support = uniform), >= 1
+  double max_frequency = 2000.0;  ///< [Hz], in (0, kMaxModeFrequency]
+  int bed_points = 20;            ///< Winkler bed points (support = uniform), in 1..kMaxBedPoints
   SupportKind support = SupportKind::uniform;
   double mass = 0.0;  ///< rigid [kg], > 0; default ρ·A·length
   double roll_inertia =
@@ -177,6 +193,8 @@ struct WheelsetTable {
   double spacing = 0.0;                ///< bogie wheelbase [m], > 0 (types bogie, car)
   double radius = 0.0;                 ///< rolling radius [m], > 0
   double profile_radius = 0.0;         ///< transverse wheel profile radius [m], > 0; 0 = flat (∞)
+  double youngs_modulus = kSteelYoungsModulus;  ///< wheel E for the Hertz contact [Pa], > 0
+  double poisson_ratio = kSteelPoissonRatio;    ///< wheel ν for the Hertz contact [-], in (−1, 0.5]
   std::optional<double> roll_inertia;  ///< [kg m^2], > 0
   double load = 0.0;                   ///< dead load on the wheelset [N], >= 0
 };
@@ -197,6 +215,8 @@ struct WheelsetSettings {
   double x = 0.0;                      ///< [m]
   double radius = 0.0;                 ///< [m], > 0
   double profile_radius = 0.0;         ///< [m], > 0; 0 = flat (∞)
+  double youngs_modulus = kSteelYoungsModulus;  ///< wheel E [Pa], > 0
+  double poisson_ratio = kSteelPoissonRatio;    ///< wheel ν [-], in (−1, 0.5]
   double load = 0.0;                   ///< [N], >= 0
 };
 struct SuspensionSettings {

@@ -101,7 +101,7 @@ struct Model {
   std::vector<SleeperSite> sleepers;
   int n_bed_points = 0;                  ///< all bed points of all sleepers
   std::shared_ptr<const vehicle::VehicleModel> vehicle;
-  contact::WheelRailContact contact;
+  std::vector<contact::WheelRailContact> contact;  ///< per wheelset (its vehicle's law, its wheel radius)
   contact::RailIrregularity irregularity[2];
   std::vector<WheelsetExcitation> wheel_defects;  ///< per wheelset (empty: none)
   double speed = 0;          ///< V [m/s], >= 0

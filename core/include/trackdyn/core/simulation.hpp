@@ -24,6 +24,9 @@ struct RunSummary {
   std::vector<double> static_force, max_force, min_force;  ///< [N]
   std::vector<double> max_force_filtered, min_force_filtered;  ///< [N], when summary.lowpass is set
   std::vector<double> loss_of_contact;  ///< time without contact inside the window [s]
+  /// Per wheel: the steps (load positions) it spent inside the window. 0: the wheelset never entered it, and its
+  /// extremes above are missing (NaN), never +-inf; with no wheelset inside, so are the pad and ballast maxima.
+  std::vector<double> in_window;
   double max_rail_displacement = 0;     ///< [m]
   double max_pad_force = 0;             ///< [N]
   int max_pad_force_sleeper = 0;        ///< 1-based
