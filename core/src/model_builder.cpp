@@ -312,13 +312,14 @@ double free_disk(const std::string& path) {
   return free;
 }
 
-void check_output_fits(const Case& c, const SizeEstimate& est, const std::string& path) {
+void check_output_fits(const SizeEstimate& est, const std::string& path) {
   const double free = free_disk(path);
   if (!(est.output_bytes > free)) return;
-  throw InputError({{c.path, 0, 0, "simulation.output_rate",
-                     "the run file " + path + " would take about " + bytes_text(est.output_bytes) + " (" +
-                         count_text(est.samples) + " samples, uncompressed), more than the " + bytes_text(free) +
-                         " free there"}});
+  // Not enough room is a file-system condition (exit 3, like a disk that fills during the run), not bad input;
+  // the message names the key that sizes the file so that the user can shrink it.
+  throw OutputError("the run file " + path + " would take about " + bytes_text(est.output_bytes) + " (" +
+                    count_text(est.samples) + " samples, uncompressed), more than the " + bytes_text(free) +
+                    " free there: free some space, or lower simulation.output_rate");
 }
 
 SizeEstimate estimate_size(const Case& c) {

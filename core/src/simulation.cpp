@@ -450,7 +450,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
 
   std::unique_ptr<H5Writer> h5;
   if (!options.output.empty()) {
-    check_output_fits(c, info.size, options.output);
+    check_output_fits(info.size, options.output);
     h5 = std::make_unique<H5Writer>(writing_path(options.output));
     write_case_header(*h5, c);
     h5->write_strings("/vehicle/dof_names", m.vehicle->dof_names());

@@ -52,3 +52,7 @@ set_tests_properties(cli_bare_number_exit_1 PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME docs_case_format_current COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/case_format.sh --check)
 set_tests_properties(docs_case_format_current PROPERTIES ENVIRONMENT "TRACKDYN=$<TARGET_FILE:trackdyn>")
 include(${CMAKE_CURRENT_SOURCE_DIR}/physics_limits.cmake)
+# The bad-input table of docs/bad-inputs.md: every row still exits with its documented status, none hangs.
+add_test(NAME bad_inputs_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/bad_inputs.py --check
+         --trackdyn $<TARGET_FILE:trackdyn>)
+set_tests_properties(bad_inputs_table PROPERTIES PASS_REGULAR_EXPRESSION "\n[0-9]+ passed, 0 failed" TIMEOUT 600)

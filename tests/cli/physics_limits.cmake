@@ -24,11 +24,11 @@ add_test(NAME cli_limit_output COMMAND sh -c
          "rm -f \"$2\"; ulimit -f 2000; \"$0\" run \"$1\" -o \"$2\" 2>&1; echo \"exit status $?\"; ls \"$2\" 2>&1"
          ${td} ${transition} ${CMAKE_CURRENT_BINARY_DIR}/limit_output.h5)
 set_tests_properties(cli_limit_output PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
-  "simulation.output_rate: the run file .*limit_output.h5 would take about [0-9.]+ MB \\([0-9.e+]+ samples, uncompressed\\), more than the [0-9.]+ MB free there\nexit status 1\nls: cannot access")
+  "file error: the run file .*limit_output.h5 would take about [0-9.]+ MB \\([0-9.e+]+ samples, uncompressed\\), more than the [0-9.]+ MB free there: free some space, or lower simulation.output_rate\nexit status 3\nls: cannot access")
 # `check` prints the estimates.
 add_test(NAME cli_check_size COMMAND ${td} check ${transition})
 set_tests_properties(cli_check_size PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
-  "Size estimate: [0-9]+ modes per rail \\([0-9]+ computed\\), [0-9]+ state values; memory about [0-9]+ MB \\(rail mode table [0-9]+ MB, static Jacobian [0-9]+ MB, model and workspace [0-9]+ MB, summary series [0-9]+ MB\\) of [0-9]+ MB available; run file about [0-9]+ MB for [0-9]+ samples")
+  "Size estimate: [0-9]+ modes per rail \\([0-9]+ computed\\), [0-9]+ state values. memory about [0-9]+ MB \\(rail mode table [0-9]+ MB, static Jacobian [0-9]+ MB, model and workspace [0-9]+ MB, summary series [0-9]+ MB\\) of [0-9]+ MB available. run file about [0-9]+ MB for [0-9]+ samples")
 
 # A wheelset that never enters the summary window (a shortened run): its extremes are missing (nan) with a
 # warning, in the table and the file (/summary/in_window = 0), never +-inf; `check` says so beforehand.

@@ -25,14 +25,16 @@ if [ "$mode" = full-disk ]; then
   rc=0; (ulimit -f 64; exec "$td" run tiny.toml -o full.h5) > run.txt 2>&1 || rc=$?
   cat run.txt
   [ "$rc" -eq 3 ] || fail "run on a full disk: expected exit 3, got $rc"
-  grep -q "^trackdyn: file error: HDF5: cannot .* in 'full.h5.part'" run.txt && grep -q "File too large" run.txt ||
+  # Either the size check before the run (the estimate exceeds the room) or HDF5's own write error.
+  grep -q "^trackdyn: file error: the run file .*full.h5.* more than the .* free there" run.txt ||
+    { grep -q "^trackdyn: file error: HDF5: cannot .* in 'full.h5.part'" run.txt && grep -q "File too large" run.txt; } ||
     fail "run on a full disk: no clear file error"
   nothing_complete .
   rc=0; (ulimit -f 64; exec "$td" sweep sweep.toml -o sw --jobs 2) > sweep.txt 2>&1 || rc=$?
   cat sweep.txt
   [ "$rc" -eq 3 ] || fail "sweep on a full disk: expected exit 3, got $rc"
   [ "$(grep -c ": failed: exit status 3" sweep.txt)" -eq 2 ] || fail "sweep on a full disk: both cases must fail with exit 3"
-  grep -q "File too large" sweep.txt || fail "sweep on a full disk: the case logs' file error is not quoted"
+  grep -q "File too large\|free there" sweep.txt || fail "sweep on a full disk: the case logs' file error is not quoted"
   nothing_complete sw
   echo "robust_full_disk: ok"
   exit 0

@@ -38,8 +38,8 @@ double available_memory();
 /// Free space for a file written at `path` [bytes]: statvfs of its folder, and at most the file-size limit
 /// (ulimit -f); infinity when neither is known.
 double free_disk(const std::string& path);
-/// InputError when the run file of `est` cannot fit the free space at `path` (naming the key that drives it).
-void check_output_fits(const Case& c, const SizeEstimate& est, const std::string& path);
+/// OutputError (exit 3) when the run file of `est` cannot fit the free space at `path`.
+void check_output_fits(const SizeEstimate& est, const std::string& path);
 
 /// What the builder resolved, for `check`, the HDF5 attributes and the summary.
 struct ModelInfo {
