@@ -5,19 +5,64 @@ include(Catch)
 add_library(trackdyn_catch_main OBJECT catch_main.cpp)
 target_link_libraries(trackdyn_catch_main PUBLIC Catch2::Catch2)
 
-# trackdyn_add_test(NAME SOURCES ... LIBS ...): one test program per area, registered with CTest.
+# Test tiers (ctest -L): every test carries exactly one of these labels (scripts/test.sh fails on a test without
+# one) and a TIMEOUT, so that one hang costs minutes, not the CI's limit.
+#   fast          unit and input tests; the whole tier runs in under 2 min on 2 cores
+#   verification  comparisons with independent references, and the pinned study results
+#   slow          long runs, only in `scripts/test.sh --slow`
+# A Catch2 test's tier follows its tags: [slow] -> slow; else [verification] or [regression] -> verification;
+# anything else -> fast. The Catch2 test specs below select exactly one tier per test.
+set(TRACKDYN_TIERS fast verification slow)
+set(TRACKDYN_SPEC_fast "~[verification]~[regression]~[slow]")
+set(TRACKDYN_SPEC_verification "[verification]~[slow],[regression]~[slow]")
+set(TRACKDYN_SPEC_slow "[slow]")
+# Per-test limits: about 10 times the longest test of the tier measured on 2 busy cores (README "The tests").
+set(TRACKDYN_TIMEOUT_fast 60)
+set(TRACKDYN_TIMEOUT_verification 300)
+set(TRACKDYN_TIMEOUT_slow 1200)
+
+# trackdyn_label(TIER TEST...): the tier's label (added to any others) and timeout on tests added with add_test.
+function(trackdyn_label tier)
+  if(NOT tier IN_LIST TRACKDYN_TIERS)
+    message(FATAL_ERROR "trackdyn_label: unknown tier '${tier}' (expected one of ${TRACKDYN_TIERS})")
+  endif()
+  set_property(TEST ${ARGN} APPEND PROPERTY LABELS ${tier})
+  set_property(TEST ${ARGN} PROPERTY TIMEOUT ${TRACKDYN_TIMEOUT_${tier}})
+endfunction()
+
+# trackdyn_add_test(NAME SOURCES ... LIBS ... [TIERS tier...]): one Catch2 program per area, its test cases
+# registered with CTest in the tiers it holds (default: fast). A test case whose tags put it in a tier the program
+# does not name would not be registered: the test NAME_tiers lists those and fails if there is any.
 # Tests find bundled files through the TRACKDYN_SOURCE_DIR environment variable.
 function(trackdyn_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;TIERS" ${ARGN})
+  if(NOT T_TIERS)
+    set(T_TIERS fast)
+  endif()
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:trackdyn_catch_main>)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS} trackdyn_warnings)
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "TRACKDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(missing "")
+  foreach(tier ${TRACKDYN_TIERS})
+    if(tier IN_LIST T_TIERS)
+      catch_discover_tests(${name} TEST_SPEC "${TRACKDYN_SPEC_${tier}}" PROPERTIES
+        ENVIRONMENT "TRACKDYN_SOURCE_DIR=${PROJECT_SOURCE_DIR}" LABELS ${tier} TIMEOUT ${TRACKDYN_TIMEOUT_${tier}})
+    else()
+      list(APPEND missing "${TRACKDYN_SPEC_${tier}}")
+    endif()
+  endforeach()
+  if(missing)
+    # --list-test-names-only exits with the number of test cases listed: 0 when none is left out.
+    list(JOIN missing "," spec)
+    add_test(NAME ${name}_tiers COMMAND ${name} "${spec}" --list-test-names-only)
+    set_tests_properties(${name}_tiers PROPERTIES FAIL_REGULAR_EXPRESSION "[^ \n]")
+    trackdyn_label(fast ${name}_tiers)
+  endif()
 endfunction()
 
-# One folder per area, mirroring the source tree.
+# One folder per area, mirroring the source tree; every one is required.
 foreach(area base modes contact vehicle case h5 sim sweep cli python notebooks studies)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()
+# tests/sweep labels its script tests `sweep` and gives them their own TIMEOUT; they all belong to the fast tier.
+set_property(DIRECTORY sweep APPEND PROPERTY LABELS fast)

@@ -10,4 +10,5 @@ trackdyn_add_test(test_contact
     test_support.cpp
     test_wheel_defect.cpp
   LIBS trackdyn_contact
+  TIERS fast verification
 )

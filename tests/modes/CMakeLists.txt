@@ -5,6 +5,7 @@ trackdyn_add_test(test_modes
     test_mode_table.cpp
     test_rail_profiles.cpp
   LIBS trackdyn_modes
+  TIERS fast verification
 )
 
 # The same beam code with a scan grid far too coarse to separate the roots: the Wittrick-Williams-guided
@@ -19,4 +20,5 @@ target_link_libraries(trackdyn_modes_coarse_scan PUBLIC trackdyn_base Eigen3::Ei
 trackdyn_add_test(test_modes_coarse_scan
   SOURCES test_coarse_scan.cpp
   LIBS trackdyn_modes_coarse_scan
+  TIERS verification
 )

@@ -2,3 +2,4 @@
 # the one on PATH may lack numpy and h5py.
 add_test(NAME python_reader COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python_reader PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/scripts;PYTHONDONTWRITEBYTECODE=1")
+trackdyn_label(fast python_reader)

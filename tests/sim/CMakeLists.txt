@@ -9,11 +9,13 @@ trackdyn_add_test(test_sim
     test_contact_loss.cpp
     test_hanging.cpp test_filter.cpp
   LIBS trackdyn_core
+  TIERS fast verification
 )
 
-# Further verification programs, one source file each (a program whose file is absent is skipped).
-foreach(prog test_moving_fe test_static_analysis test_integrators test_receptance test_rhs_alloc test_bad_runs)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${prog}.cpp)
-    trackdyn_add_test(${prog} SOURCES ${prog}.cpp LIBS trackdyn_core)
-  endif()
-endforeach()
+# Further verification programs, one source file each.
+trackdyn_add_test(test_moving_fe SOURCES test_moving_fe.cpp LIBS trackdyn_core TIERS verification)
+trackdyn_add_test(test_static_analysis SOURCES test_static_analysis.cpp LIBS trackdyn_core TIERS verification)
+trackdyn_add_test(test_integrators SOURCES test_integrators.cpp LIBS trackdyn_core TIERS fast verification)
+trackdyn_add_test(test_receptance SOURCES test_receptance.cpp LIBS trackdyn_core TIERS fast verification)
+trackdyn_add_test(test_rhs_alloc SOURCES test_rhs_alloc.cpp LIBS trackdyn_core)
+trackdyn_add_test(test_bad_runs SOURCES test_bad_runs.cpp LIBS trackdyn_core)

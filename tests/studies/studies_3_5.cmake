@@ -6,6 +6,6 @@ foreach(study azizi gorai supertrack)
   add_test(NAME study_${study}_regression
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/${study}_regression.py $<TARGET_FILE:trackdyn>
                    ${PROJECT_SOURCE_DIR})
-  set_tests_properties(study_${study}_regression PROPERTIES TIMEOUT 120 LABELS studies
-                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(study_${study}_regression PROPERTIES LABELS studies ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  trackdyn_label(verification study_${study}_regression)
 endforeach()
