@@ -13,6 +13,7 @@ option(TRACKDYN_TESTS "Build the Catch2 test suite" ON)
 option(TRACKDYN_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(TRACKDYN_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 set(TRACKDYN_SANITIZE "" CACHE STRING "Sanitizers for a checking build, e.g. address,undefined")
+option(TRACKDYN_NAN_INIT "Checking build: Eigen objects, state, workspace and scratch buffers start as quiet NaN" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -36,6 +37,10 @@ endif()
 if(TRACKDYN_SANITIZE)
   target_compile_options(trackdyn_warnings INTERFACE -fsanitize=${TRACKDYN_SANITIZE} -fno-omit-frame-pointer)
   target_link_options(trackdyn_warnings INTERFACE -fsanitize=${TRACKDYN_SANITIZE})
+endif()
+if(TRACKDYN_NAN_INIT)
+  # A read of an unset entry then turns the results non-finite (core/include/trackdyn/core/scratch.hpp).
+  target_compile_definitions(trackdyn_warnings INTERFACE EIGEN_INITIALIZE_MATRICES_BY_NAN TRACKDYN_NAN_INIT)
 endif()
 
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

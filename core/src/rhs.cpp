@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "trackdyn/core/scratch.hpp"
+
 namespace trackdyn::core {
 
 namespace {
@@ -72,32 +74,32 @@ Workspace::Workspace(const Model& m) {
   const int nr = m.rail.size();
   const int nw = m.num_wheelsets();
   for (int r = 0; r < 2; ++r) {
-    seat_u[r].setZero(ns);
-    seat_v[r].setZero(ns);
-    rail_f[r].setZero(nr);
-    pad_rail[r].setZero(ns);
+    scratch_fill(seat_u[r], ns);
+    scratch_fill(seat_v[r], ns);
+    scratch_fill(rail_f[r], nr);
+    scratch_fill(pad_rail[r], ns);
   }
-  sleeper_seat_u.setZero(2 * ns);
-  sleeper_seat_v.setZero(2 * ns);
-  seat_uv.setZero(4, ns);
-  pad_force.setZero(2 * ns);
-  pad_spring.setZero(2 * ns);
-  near_r.setZero(ns);
-  near_dr.setZero(ns);
-  near_k.setZero(ns);
-  bed_force.setZero(m.n_bed_points);
-  bed_z.setZero(m.n_bed_points);
-  bed_zdot.setZero(m.n_bed_points);
-  ballast_force.setZero(ns);
-  sleeper_f.setZero(m.layout.n_sleeper());
-  wheel_w.setZero(nr, nw);
-  wheel_dw.setZero(nr, nw);
-  wheel_x.setZero(nw);
-  contact_force.setZero(2 * nw);
-  delta.setZero(2 * nw);
-  delta_m.setZero(2 * nw);
-  rail_u_wheel.setZero(2 * nw);
-  wheel_forces_scratch.setZero(2 * nw);
+  scratch_fill(sleeper_seat_u, 2 * ns);
+  scratch_fill(sleeper_seat_v, 2 * ns);
+  scratch_fill(seat_uv, 4, ns);
+  scratch_fill(pad_force, 2 * ns);
+  scratch_fill(pad_spring, 2 * ns);
+  scratch_fill(near_r, ns);
+  scratch_fill(near_dr, ns);
+  scratch_fill(near_k, ns);
+  scratch_fill(bed_force, m.n_bed_points);
+  scratch_fill(bed_z, m.n_bed_points);
+  scratch_fill(bed_zdot, m.n_bed_points);
+  scratch_fill(ballast_force, ns);
+  scratch_fill(sleeper_f, m.layout.n_sleeper());
+  scratch_fill(wheel_w, nr, nw);
+  scratch_fill(wheel_dw, nr, nw);
+  scratch_fill(wheel_x, nw);
+  scratch_fill(contact_force, 2 * nw);
+  scratch_fill(delta, 2 * nw);
+  scratch_fill(delta_m, 2 * nw);
+  scratch_fill(rail_u_wheel, 2 * nw);
+  scratch_fill(wheel_forces_scratch, 2 * nw);
   int bed = 0;
   for (int i = 0; i < ns; ++i) {
     const SleeperSite& site = m.sleepers[i];

@@ -15,6 +15,7 @@
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/filter.hpp"
 #include "trackdyn/core/h5_writer.hpp"
+#include "trackdyn/core/scratch.hpp"
 #include "trackdyn/core/stability.hpp"
 #include "trackdyn/core/static_solver.hpp"
 #include "trackdyn/core/version.hpp"
@@ -49,8 +50,8 @@ class Recorder {
     sa_ = h5_->create_series("/sleeper/acceleration", {ns, 2}, "m/s^2");
     bf_ = h5_->create_series("/sleeper/ballast_force", {ns}, "N");
     sm_ = h5_->create_series("/sleeper/bending_moment", {ns, 3}, "N m");
-    buf_.resize(std::max<std::size_t>(3 * ns, 2 * nw) + 1);
-    dpsi_.resize(m.rail.size());
+    scratch_fill(buf_, std::max<std::size_t>(3 * ns, 2 * nw) + 1);
+    scratch_fill(dpsi_, m.rail.size());
   }
 
   void set_probe_names(const std::vector<std::string>& names) {

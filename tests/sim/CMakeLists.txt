@@ -19,3 +19,5 @@ trackdyn_add_test(test_integrators SOURCES test_integrators.cpp LIBS trackdyn_co
 trackdyn_add_test(test_receptance SOURCES test_receptance.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_rhs_alloc SOURCES test_rhs_alloc.cpp LIBS trackdyn_core)
 trackdyn_add_test(test_bad_runs SOURCES test_bad_runs.cpp LIBS trackdyn_core)
+# The NaN-initialised checking build (TRACKDYN_NAN_INIT) starts its buffers as NaN, and nothing reads one unset.
+trackdyn_add_test(test_scratch SOURCES test_scratch.cpp LIBS trackdyn_core)
