@@ -19,16 +19,16 @@ esac
 jobs=$(nproc)
 
 # ctest in build folder $1 on the tiers matching $2. A test without a tier label would run in no tier: fail.
-# --timeout is the limit of a test that has no TIMEOUT of its own; --no-tests=error fails a tier that is empty.
+# --timeout is the limit of a test that has no TIMEOUT of its own; $3 (default error) is what an empty tier gives.
 run_tiers() {
-  local dir=$1 labels=$2 unlabelled
+  local dir=$1 labels=$2 empty=${3-error} unlabelled
   unlabelled=$(ctest --test-dir "$dir" -N -LE '^(fast|verification|slow)$' | grep '^ *Test *#' || true)
   if [ -n "$unlabelled" ]; then
     echo "test.sh: tests without a tier label (fast, verification or slow):" >&2
     echo "$unlabelled" >&2
     exit 1
   fi
-  ctest --test-dir "$dir" --output-on-failure -j "$jobs" -L "$labels" --timeout 300 --no-tests=error
+  ctest --test-dir "$dir" --output-on-failure -j "$jobs" -L "$labels" --timeout 300 --no-tests="$empty"
 }
 
 # A script another part of the project provides; its absence is an error, not a skip.
@@ -45,7 +45,7 @@ BUILD_DIR=$build "$root/scripts/build.sh"
 run_tiers "$build" '^(fast|verification)$'
 ((slow)) || exit 0
 
-run_tiers "$build" '^slow$'
+run_tiers "$build" '^slow$' ignore  # no test is slow yet (tests/CMakeLists.txt)
 # ASan/UBSan: any report fails the test (UBSan otherwise prints and continues).
 BUILD_DIR=$root/build-asan "$root/scripts/build.sh" -DTRACKDYN_SANITIZE=address,undefined
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

@@ -9,17 +9,20 @@ target_link_libraries(trackdyn_catch_main PUBLIC Catch2::Catch2)
 # one) and a TIMEOUT, so that one hang costs minutes, not the CI's limit.
 #   fast          unit and input tests; the whole tier runs in under 2 min on 2 cores
 #   verification  comparisons with independent references, and the pinned study results
-#   slow          long runs, only in `scripts/test.sh --slow`
+#   slow          long runs, only in `scripts/test.sh --slow` (none yet: the whole default suite costs about 3 CPU
+#                 minutes, README "The tests"; tag a Catch2 test [slow] or call trackdyn_label(slow ...))
 # A Catch2 test's tier follows its tags: [slow] -> slow; else [verification] or [regression] -> verification;
 # anything else -> fast. The Catch2 test specs below select exactly one tier per test.
 set(TRACKDYN_TIERS fast verification slow)
 set(TRACKDYN_SPEC_fast "~[verification]~[regression]~[slow]")
 set(TRACKDYN_SPEC_verification "[verification]~[slow],[regression]~[slow]")
 set(TRACKDYN_SPEC_slow "[slow]")
-# Per-test limits: about 10 times the longest test of the tier measured on 2 busy cores (README "The tests").
-set(TRACKDYN_TIMEOUT_fast 60)
-set(TRACKDYN_TIMEOUT_verification 300)
-set(TRACKDYN_TIMEOUT_slow 1200)
+# Per-test limits: at least 3 times the longest test of the tier measured on 2 cores under a load of ~12 (cli_check
+# 55 s; the receptance FE comparison 138 s, notebook_02 177 s), so that only a hang reaches them, and one hang
+# costs at most 10 of CI's 90 minutes.
+set(TRACKDYN_TIMEOUT_fast 180)
+set(TRACKDYN_TIMEOUT_verification 600)
+set(TRACKDYN_TIMEOUT_slow 1800)
 
 # trackdyn_label(TIER TEST...): the tier's label (added to any others) and timeout on tests added with add_test.
 function(trackdyn_label tier)
