@@ -4,7 +4,10 @@
 Pins are regression values, not physics tolerances: fixed-step rk4 without threads and a converged Newton solve
 reproduce a run to ~1e-12 on one build; PIN_REL = 1e-6 relative leaves room for another compiler's floating-point
 contraction (FMA) amplified over ~1e4 damped steps, and is far below the smallest change of the studies'
-conclusions (VALIDATION.md quotes forces to ~1e-4 and deflections to ~3e-3).
+conclusions (VALIDATION.md quotes forces to ~1e-4 and deflections to ~3e-3). Measured 2026-12-17: the default
+-march=native build (AVX2, FMA) and a portable one (-DTRACKDYN_NATIVE=OFF: x86-64 SSE2, no FMA) differ by at most
+9.0e-12 relative on the pinned numbers of these runs (gorai's max_rail_displacement), so 1e-6 holds on another CPU
+with five orders of magnitude to spare.
 """
 import subprocess
 

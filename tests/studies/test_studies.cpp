@@ -22,7 +22,10 @@ using trackdyn::test::close;
 /// no threads), so a rebuild reproduces them to ~1e-12; 1e-6 relative leaves room for a different
 /// compiler's floating-point contraction (FMA) amplified over ~10^4 steps of a damped system, and
 /// is far below the smallest change of the studies' conclusions (overload ratios are reported to
-/// 1e-3 in VALIDATION.md).
+/// 1e-3 in VALIDATION.md). Measured 2026-12-17: the default -march=native build (AVX2, FMA) and a
+/// portable one (-DTRACKDYN_NATIVE=OFF, x86-64 SSE2, no FMA) differ by at most 1.1e-14 on these
+/// pins and by 9.0e-12 on any summary number of the seven pinned study runs (gorai's rail
+/// displacement), so 1e-6 holds on another CPU with five orders of magnitude to spare.
 constexpr double kPinRel = 1e-6;
 
 constexpr double kG = 9.81;  ///< [m/s^2], the solver's gravity (SPEC section 3)
