@@ -7,7 +7,7 @@ target_link_libraries(trackdyn_catch_main PUBLIC Catch2::Catch2)
 
 # Test tiers (ctest -L): every test carries exactly one of these labels (scripts/test.sh fails on a test without
 # one) and a TIMEOUT, so that one hang costs minutes, not the CI's limit.
-#   fast          unit and input tests; the whole tier runs in under 2 min on 2 cores
+#   fast          unit, input and command-line tests; the whole tier costs about 1 CPU minute (README "The tests")
 #   verification  comparisons with independent references, and the pinned study results
 #   slow          long runs, only in `scripts/test.sh --slow` (none yet: the whole default suite costs about 3 CPU
 #                 minutes, README "The tests"; tag a Catch2 test [slow] or call trackdyn_label(slow ...))
