@@ -126,6 +126,15 @@ struct Loader {
   Problems& problems;
   std::vector<SourceFile>& includes;
   std::vector<std::string> stack;
+  const IncludeReader& read_include;
+
+  std::optional<std::string> include_text(const std::string& path) const {
+    if (read_include) return read_include(path);
+    bool ok = false;
+    std::string text = read_text(path, ok);
+    if (!ok) return std::nullopt;
+    return text;
+  }
 
   std::optional<toml::table> parse(const std::string& text, const std::string& name) {
     try {
@@ -144,12 +153,12 @@ struct Loader {
       problems.add(&at, key, "include cycle through " + in_quotes(path));
       return std::nullopt;
     }
-    bool ok = false;
-    std::string text = read_text(path, ok);
-    if (!ok) {
+    std::optional<std::string> read = include_text(path);
+    if (!read) {
       problems.add(&at, key, "cannot read the included file " + in_quotes(path));
       return std::nullopt;
     }
+    const std::string& text = *read;
     includes.push_back(SourceFile{path, text});
     std::optional<toml::table> t = parse(text, path);
     if (!t) return std::nullopt;
@@ -1280,6 +1289,7 @@ struct CaseReader {
 struct Input {
   std::string name;                 ///< file path or label
   std::optional<std::string> text;  ///< nullopt: read `name` from disk
+  IncludeReader read_include;       ///< empty: includes from disk
 };
 
 Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool check_sweep) {
@@ -1297,7 +1307,7 @@ Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool 
     c.path = in.name;
   }
   c.source_text = text;
-  Loader loader{problems, c.includes, {in.name}};
+  Loader loader{problems, c.includes, {in.name}, in.read_include};
   std::optional<toml::table> root = loader.parse(text, in.name);
   if (!root) throw InputError(problems.list);
   loader.resolve(*root);
@@ -1349,12 +1359,13 @@ Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool 
 }  // namespace
 
 Case read_case(const std::string& path, const std::vector<std::string>& overrides) {
-  return read_impl(Input{path, std::nullopt}, overrides, true);
+  return read_impl(Input{path, std::nullopt, {}}, overrides, true);
 }
 
 Case read_case_string(std::string_view toml, std::string name,
-                      const std::vector<std::string>& overrides) {
-  return read_impl(Input{std::move(name), std::string(toml)}, overrides, true);
+                      const std::vector<std::string>& overrides,
+                      const IncludeReader& read_include) {
+  return read_impl(Input{std::move(name), std::string(toml), read_include}, overrides, true);
 }
 
 std::string resolved_toml(const Case& c) { return c.resolved_source; }

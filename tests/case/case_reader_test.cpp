@@ -230,6 +230,30 @@ TEST_CASE("case: include merges, the including file wins, problems point into th
              Contains("cannot read the included file"));
 }
 
+TEST_CASE("case: an include reader supplies included files instead of the disk", "[unit][case]") {
+  std::vector<std::string> asked;
+  const IncludeReader from_memory = [&](const std::string& path) -> std::optional<std::string> {
+    asked.push_back(path);
+    if (path == "/mem/vehicle.toml")
+      return std::string("[vehicle]\nwheelset = { radius = \"0.5 m\" }\n");
+    return std::nullopt;
+  };
+  const Case c = read_case_string(std::string("include = [\"vehicle.toml\"]\n") + kMinimalCase,
+                                  "/mem/main.toml", {}, from_memory);
+  CHECK(near(c.vehicles[0].wheelset->radius, 0.46));  // the including file wins
+  REQUIRE(c.includes.size() == 1);
+  CHECK(c.includes[0].path == "/mem/vehicle.toml");
+  // A device or a folder is never opened: the reader is asked, and its answer is final.
+  try {
+    read_case_string("include = [\"/dev/zero\", \".\"]\n", "/mem/main.toml", {}, from_memory);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("cannot read the included file \"/dev/zero\""));
+    CHECK_THAT(e.what(), Contains("cannot read the included file \"/mem/\""));
+  }
+  CHECK(asked == std::vector<std::string>{"/mem/vehicle.toml", "/dev/zero", "/mem/"});
+}
+
 TEST_CASE("case: a train of included vehicles", "[unit][case]") {
   const std::string dir = source_dir() + "/tests/case/data";
   const Case c = read_case(dir + "/train.toml");
