@@ -176,6 +176,7 @@ Factor parse_factor(std::string_view text) {
         ++j;
       token = text.substr(i, j - i);
     }
+    if (token.empty()) fail(whole, "'^' must follow a unit symbol");
     int p2 = 2;
     if (j < text.size() && text[j] == '^') {
       std::size_t k = j + 1;

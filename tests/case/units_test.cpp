@@ -147,3 +147,13 @@ TEST_CASE("units: format_quantity round-trips exactly and names the SI unit", "[
       CHECK(parse_quantity(format_quantity(v, d), d) == v);  // exact: the symbol's factor is 1
     }
 }
+
+// Found by fuzzing (fuzz/fuzz_units.cpp, docs/fuzzing.md): a power with no symbol before it read
+// the last element of an empty vector.
+TEST_CASE("units: a power must follow a unit symbol", "[unit][units][input]") {
+  CHECK(message_of("1200 kg ^2", kMass) ==
+        "expected a mass [kg], got \"1200 kg ^2\": cannot read \"kg ^2\": '^' must follow a unit "
+        "symbol");
+  CHECK_THROWS_AS(parse_unit("^2"), UnitError);
+  CHECK_THROWS_AS(parse_unit("m/^2"), UnitError);
+}
