@@ -128,14 +128,22 @@ void raise(Factor& f, int p2, std::string_view whole) {
   f.dim.angle = static_cast<std::int8_t>(f.dim.angle * p2 / 2);
 }
 
-void multiply(Factor& acc, const Factor& f, bool divide) {
+// Every exponent of the product stays within ±8, the range of "^p", so that si_symbol can name
+// any unit read (and the 8-bit exponents cannot wrap).
+std::int8_t add_exponent(int acc, int add, int limit, std::string_view whole) {
+  const int e = acc + add;
+  if (e > limit || e < -limit) fail(whole, "exponents beyond 8 are not supported");
+  return static_cast<std::int8_t>(e);
+}
+
+void multiply(Factor& acc, const Factor& f, bool divide, std::string_view whole) {
   const int s = divide ? -1 : 1;
   acc.mult = divide ? acc.mult / f.mult : acc.mult * f.mult;
   acc.ten2 += s * f.ten2;
-  acc.dim.mass2 = static_cast<std::int8_t>(acc.dim.mass2 + s * f.dim.mass2);
-  acc.dim.length2 = static_cast<std::int8_t>(acc.dim.length2 + s * f.dim.length2);
-  acc.dim.time2 = static_cast<std::int8_t>(acc.dim.time2 + s * f.dim.time2);
-  acc.dim.angle = static_cast<std::int8_t>(acc.dim.angle + s * f.dim.angle);
+  acc.dim.mass2 = add_exponent(acc.dim.mass2, s * f.dim.mass2, 16, whole);
+  acc.dim.length2 = add_exponent(acc.dim.length2, s * f.dim.length2, 16, whole);
+  acc.dim.time2 = add_exponent(acc.dim.time2, s * f.dim.time2, 16, whole);
+  acc.dim.angle = add_exponent(acc.dim.angle, s * f.dim.angle, 8, whole);
 }
 
 Factor parse_factor(std::string_view text) {
@@ -205,7 +213,7 @@ Factor parse_factor(std::string_view text) {
     }
     // A power binds to the last symbol of a juxtaposed group: "kNs^2" is kN·s².
     if (p2 != 2) raise(pieces.back(), p2, whole);
-    for (const Factor& f : pieces) multiply(acc, f, denominator);
+    for (const Factor& f : pieces) multiply(acc, f, denominator, whole);
     expect_term = false;
     i = j;
   }

@@ -157,3 +157,16 @@ TEST_CASE("units: a power must follow a unit symbol", "[unit][units][input]") {
   CHECK_THROWS_AS(parse_unit("^2"), UnitError);
   CHECK_THROWS_AS(parse_unit("m/^2"), UnitError);
 }
+
+// Found by fuzzing: exponents were summed in 8 bits, so sixteen "m^8" wrapped round to a plain
+// number, and "t t t t t t t t t t" gave kg^30, which no unit text can name.
+TEST_CASE("units: a unit's exponents are at most 8", "[unit][units][input]") {
+  std::string wraps = "2";
+  for (int k = 0; k < 16; ++k) wraps += " m^8";
+  CHECK_THROWS_AS(parse_quantity(wraps, kDimensionless), UnitError);
+  CHECK(message_of("1 m^8 m", kSecondMoment).find("exponents beyond 8") != std::string::npos);
+  CHECK(message_of("1 m/tttttttth tt", kDimensionless).find("exponents beyond 8") !=
+        std::string::npos);
+  CHECK(parse_unit("m^8").dimension == Dimension{0, 16, 0, 0});
+  CHECK(parse_unit("m^4 m^4").dimension == Dimension{0, 16, 0, 0});
+}
