@@ -200,7 +200,7 @@ Factor parse_factor(std::string_view text) {
       if (ptext.empty() || res.ec != std::errc() || res.ptr != last)
         fail(whole, "bad power \"^" + std::string(ptext) + "\"");
       const double twice = 2.0 * p;
-      if (std::abs(twice - std::round(twice)) > 1e-12 || std::abs(twice) > 16)
+      if (!(std::abs(twice) <= 16) || std::abs(twice - std::round(twice)) > 1e-12)  // NaN fails
         fail(whole, "powers must be multiples of 1/2 up to 8");
       p2 = static_cast<int>(std::lround(twice));
       j = k;

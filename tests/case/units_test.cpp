@@ -170,3 +170,12 @@ TEST_CASE("units: a unit's exponents are at most 8", "[unit][units][input]") {
   CHECK(parse_unit("m^8").dimension == Dimension{0, 16, 0, 0});
   CHECK(parse_unit("m^4 m^4").dimension == Dimension{0, 16, 0, 0});
 }
+
+// "^nan" passed both power checks (NaN compares false) and lround(NaN) gave the power 0, so
+// "5 m^nan" read as the plain number 5.
+TEST_CASE("units: a power that is not a number is rejected", "[unit][units][input]") {
+  CHECK(message_of("5 m^nan", kDimensionless).find("multiples of 1/2 up to 8") != std::string::npos);
+  CHECK_THROWS_AS(parse_unit("m^-nan"), UnitError);
+  CHECK_THROWS_AS(parse_unit("m^inf"), UnitError);
+}
+
