@@ -83,8 +83,12 @@ std::optional<Factor> match_piece(std::string_view s) {
   return std::nullopt;
 }
 
+// The longest piece match_piece accepts, in bytes: a two-byte micro sign and "rad".
+constexpr std::size_t kLongestPiece = 5;
+
 // Splits a juxtaposed symbol ("kNs", "kgm") into the fewest pieces (so "mm" is millimetre, "ms"
-// millisecond and "Ns" newton second): dynamic programming over the split points.
+// millisecond and "Ns" newton second): dynamic programming over the split points, each piece at
+// most kLongestPiece bytes (linear in the length).
 std::vector<Factor> split_symbol(std::string_view s, std::string_view whole) {
   const std::size_t n = s.size();
   constexpr int kNone = std::numeric_limits<int>::max();
@@ -92,7 +96,7 @@ std::vector<Factor> split_symbol(std::string_view s, std::string_view whole) {
   std::vector<std::size_t> from(n + 1, 0);
   best[0] = 0;
   for (std::size_t end = 1; end <= n; ++end)
-    for (std::size_t begin = 0; begin < end; ++begin)
+    for (std::size_t begin = end > kLongestPiece ? end - kLongestPiece : 0; begin < end; ++begin)
       if (best[begin] != kNone && best[begin] + 1 < best[end] &&
           match_piece(s.substr(begin, end - begin))) {
         best[end] = best[begin] + 1;

@@ -1,6 +1,7 @@
 #include "trackdyn/core/units.hpp"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -179,3 +180,14 @@ TEST_CASE("units: a power that is not a number is rejected", "[unit][units][inpu
   CHECK_THROWS_AS(parse_unit("m^inf"), UnitError);
 }
 
+// A juxtaposed symbol was split by trying every substring, so a long one took quadratic time
+// (16 000 characters: 16 s, 20 000: 25 s); a piece is at most 5 bytes ("µrad"), so splitting is linear.
+TEST_CASE("units: a long juxtaposed symbol is read in linear time", "[unit][units][input]") {
+  const std::string long_unit = "1 " + std::string(20000, 'm');
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(message_of(long_unit.c_str(), kLength).find("exponents beyond 8") != std::string::npos);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(seconds < 1.0);  // linear: under 1 ms
+  CHECK(parse_unit("µradmin").factor == Approx(60e-6));  // the longest piece, then another
+}
