@@ -21,6 +21,9 @@ namespace fs = std::filesystem;
 using units::Dimension;
 
 constexpr int kMaxIncludeDepth = 16;
+// Included files read for one case, repeats counted: a file including the next one n times would
+// otherwise make n^depth reads.
+constexpr std::size_t kMaxIncludedFiles = 256;
 
 // ---------------------------------------------------------------------------------------------------------------
 // Problems, located at the node they concern.
@@ -127,6 +130,7 @@ struct Loader {
   std::vector<SourceFile>& includes;
   std::vector<std::string> stack;
   const IncludeReader& read_include;
+  bool too_many = false;  ///< kMaxIncludedFiles reached (reported once)
 
   std::optional<std::string> include_text(const std::string& path) const {
     if (read_include) return read_include(path);
@@ -151,6 +155,14 @@ struct Loader {
     if (std::find(stack.begin(), stack.end(), path) != stack.end() ||
         stack.size() > kMaxIncludeDepth) {
       problems.add(&at, key, "include cycle through " + in_quotes(path));
+      return std::nullopt;
+    }
+    if (too_many) return std::nullopt;
+    if (includes.size() >= kMaxIncludedFiles) {
+      too_many = true;
+      problems.add(&at, key,
+                   "more than " + std::to_string(kMaxIncludedFiles) +
+                       " included files in all (does a file include another many times?)");
       return std::nullopt;
     }
     std::optional<std::string> read = include_text(path);

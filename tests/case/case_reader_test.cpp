@@ -1,6 +1,7 @@
 #include "trackdyn/core/case_reader.hpp"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 
@@ -345,4 +346,26 @@ TEST_CASE("case: a missing table is reported against the case file", "[unit][cas
   CHECK_THAT(read_error("[simulation]\nspeed = 10\n[vehicle]\ntype = \"wheelset\"\nwheelset = { "
                         "mass = 1, radius = 1 }\n"),
              Contains("x.toml:1:1: section: missing (required): at least one [[section]]"));
+}
+
+// Each file of a chain including the next one eight times made 8^depth reads: ten files, 10^8
+// reads, took many minutes and gigabytes (an "include bomb"). The reads of one case are bounded.
+TEST_CASE("case: includes that fan out are bounded", "[unit][case][input]") {
+  const IncludeReader chain = [](const std::string& path) -> std::optional<std::string> {
+    const int k = std::stoi(path.substr(path.find_last_of('/') + 1));
+    if (k >= 10) return std::string("title = \"end\"\n");
+    std::string text = "include = [\"" + std::to_string(k + 1) + "\"";
+    for (int i = 1; i < 8; ++i) text += ", \"" + std::to_string(k + 1) + "\"";
+    return text + "]\n";
+  };
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    read_case_string("include = [\"1\"]\n" + std::string(kMinimalCase), "/mem/main.toml", {},
+                     chain);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("more than 256 included files"));
+    CHECK(e.problems().size() == 1);
+  }
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0);
 }
