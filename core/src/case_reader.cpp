@@ -919,7 +919,7 @@ struct CaseReader {
     v.type = t.choice(
         "type", {VehicleType::wheelset, VehicleType::bogie, VehicleType::car, VehicleType::bodies},
         VehicleType::car);
-    if (t.has("name")) v.name = *t.string_opt("name");
+    if (std::optional<std::string> name = t.string_opt("name")) v.name = *name;
     if (in_train) {
       v.offset = t.quantity("offset", kLength, 0.0);
       t.nonnegative("offset", v.offset, kLength);

@@ -369,3 +369,13 @@ TEST_CASE("case: includes that fan out are bounded", "[unit][case][input]") {
   }
   CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0);
 }
+
+// Found by fuzzing (fuzz_case, AddressSanitizer: bad-free): a vehicle name that was not a string
+// was read from an empty std::optional.
+TEST_CASE("case: a vehicle name that is not a string is an input error", "[unit][case][input]") {
+  const std::string base = std::string(kMinimalCase) + "name = ";
+  for (const char* bad : {"{ stiffness = \"1.2 MN/m\" }", "5", "[\"a\"]"}) {
+    const std::string m = read_error(base + bad + "\n");
+    CHECK_THAT(m, Contains("vehicle.name: expected a string"));
+  }
+}
