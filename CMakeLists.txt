@@ -14,6 +14,7 @@ option(TRACKDYN_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(TRACKDYN_NATIVE "Optimise for this machine's processor (-march=native)" ON)
 set(TRACKDYN_SANITIZE "" CACHE STRING "Sanitizers for a checking build, e.g. address,undefined")
 option(TRACKDYN_NAN_INIT "Checking build: Eigen objects, state, workspace and scratch buffers start as quiet NaN" OFF)
+option(TRACKDYN_FUZZ "Build the libFuzzer harnesses fuzz/fuzz_* (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -42,6 +43,15 @@ if(TRACKDYN_NAN_INIT)
   # A read of an unset entry then turns the results non-finite (core/include/trackdyn/core/scratch.hpp).
   target_compile_definitions(trackdyn_warnings INTERFACE EIGEN_INITIALIZE_MATRICES_BY_NAN TRACKDYN_NAN_INIT)
 endif()
+if(TRACKDYN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRACKDYN_FUZZ needs clang (libFuzzer), e.g. CXX=clang++-14; got ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Every library the harnesses link gets libFuzzer's coverage instrumentation; any sanitizer report aborts.
+  target_compile_options(trackdyn_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(trackdyn_warnings INTERFACE -fsanitize=address,undefined)
+endif()
 
 # The git version is taken at build time, not here: core/git_version.cmake (target trackdyn_version).
 
@@ -55,6 +65,7 @@ if(TRACKDYN_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)  # the fuzz harnesses (TRACKDYN_FUZZ) and their corpus replays (TRACKDYN_TESTS)
 if(TRACKDYN_BENCHMARKS)
   add_subdirectory(bench)
 endif()

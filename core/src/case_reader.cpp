@@ -23,6 +23,9 @@ namespace fs = std::filesystem;
 using units::Dimension;
 
 constexpr int kMaxIncludeDepth = 16;
+// Included files read for one case, repeats counted: a file including the next one n times would
+// otherwise make n^depth reads.
+constexpr std::size_t kMaxIncludedFiles = 256;
 
 // ---------------------------------------------------------------------------------------------------------------
 // Problems, located at the node they concern.
@@ -134,6 +137,16 @@ struct Loader {
   Problems& problems;
   std::vector<SourceFile>& includes;
   std::vector<std::string> stack;
+  const IncludeReader& read_include;
+  bool too_many = false;  ///< kMaxIncludedFiles reached (reported once)
+
+  std::optional<std::string> include_text(const std::string& path) const {
+    if (read_include) return read_include(path);
+    bool ok = false;
+    std::string text = read_text(path, ok);
+    if (!ok) return std::nullopt;
+    return text;
+  }
 
   std::optional<toml::table> parse(const std::string& text, const std::string& name) {
     try {
@@ -152,16 +165,24 @@ struct Loader {
       problems.add(&at, key, "include cycle through " + in_quotes(path));
       return std::nullopt;
     }
-    bool ok = false;
-    std::string text = read_text(path, ok);
-    if (!ok) {
+    if (too_many) return std::nullopt;
+    if (includes.size() >= kMaxIncludedFiles) {
+      too_many = true;
+      problems.add(&at, key,
+                   "more than " + std::to_string(kMaxIncludedFiles) +
+                       " included files in all (does a file include another many times?)");
+      return std::nullopt;
+    }
+    std::optional<std::string> read = include_text(path);
+    if (!read) {
       std::error_code ec;
       problems.add(&at, key,
-                   (fs::is_directory(path, ec) ? "expected a file, got the folder "
-                                               : "cannot read the included file ") +
+                   (!read_include && fs::is_directory(path, ec) ? "expected a file, got the folder "
+                                                                : "cannot read the included file ") +
                        in_quotes(path));
       return std::nullopt;
     }
+    const std::string& text = *read;
     includes.push_back(SourceFile{path, text});
     std::optional<toml::table> t = parse(text, path);
     if (!t) return std::nullopt;
@@ -1022,7 +1043,7 @@ struct CaseReader {
     v.type = t.choice(
         "type", {VehicleType::wheelset, VehicleType::bogie, VehicleType::car, VehicleType::bodies},
         VehicleType::car);
-    if (t.has("name")) v.name = *t.string_opt("name");
+    if (std::optional<std::string> name = t.string_opt("name")) v.name = *name;
     if (in_train) {
       v.offset = t.quantity("offset", kLength, 0.0);
       t.nonnegative("offset", v.offset, kLength);
@@ -1417,6 +1438,7 @@ struct CaseReader {
 struct Input {
   std::string name;                 ///< file path or label
   std::optional<std::string> text;  ///< nullopt: read `name` from disk
+  IncludeReader read_include;       ///< empty: includes from disk
 };
 
 Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool check_sweep) {
@@ -1438,7 +1460,7 @@ Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool 
     c.path = in.name;
   }
   c.source_text = text;
-  Loader loader{problems, c.includes, {in.name}};
+  Loader loader{problems, c.includes, {in.name}, in.read_include};
   std::optional<toml::table> root = loader.parse(text, in.name);
   if (!root) throw InputError(problems.list);
   loader.resolve(*root);
@@ -1490,12 +1512,13 @@ Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool 
 }  // namespace
 
 Case read_case(const std::string& path, const std::vector<std::string>& overrides) {
-  return read_impl(Input{path, std::nullopt}, overrides, true);
+  return read_impl(Input{path, std::nullopt, {}}, overrides, true);
 }
 
 Case read_case_string(std::string_view toml, std::string name,
-                      const std::vector<std::string>& overrides) {
-  return read_impl(Input{std::move(name), std::string(toml)}, overrides, true);
+                      const std::vector<std::string>& overrides,
+                      const IncludeReader& read_include) {
+  return read_impl(Input{std::move(name), std::string(toml), read_include}, overrides, true);
 }
 
 std::string resolved_toml(const Case& c) { return c.resolved_source; }

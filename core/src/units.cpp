@@ -83,8 +83,12 @@ std::optional<Factor> match_piece(std::string_view s) {
   return std::nullopt;
 }
 
+// The longest piece match_piece accepts, in bytes: a two-byte micro sign and "rad".
+constexpr std::size_t kLongestPiece = 5;
+
 // Splits a juxtaposed symbol ("kNs", "kgm") into the fewest pieces (so "mm" is millimetre, "ms"
-// millisecond and "Ns" newton second): dynamic programming over the split points.
+// millisecond and "Ns" newton second): dynamic programming over the split points, each piece at
+// most kLongestPiece bytes (linear in the length).
 std::vector<Factor> split_symbol(std::string_view s, std::string_view whole) {
   const std::size_t n = s.size();
   constexpr int kNone = std::numeric_limits<int>::max();
@@ -92,7 +96,7 @@ std::vector<Factor> split_symbol(std::string_view s, std::string_view whole) {
   std::vector<std::size_t> from(n + 1, 0);
   best[0] = 0;
   for (std::size_t end = 1; end <= n; ++end)
-    for (std::size_t begin = 0; begin < end; ++begin)
+    for (std::size_t begin = end > kLongestPiece ? end - kLongestPiece : 0; begin < end; ++begin)
       if (best[begin] != kNone && best[begin] + 1 < best[end] &&
           match_piece(s.substr(begin, end - begin))) {
         best[end] = best[begin] + 1;
@@ -128,14 +132,22 @@ void raise(Factor& f, int p2, std::string_view whole) {
   f.dim.angle = static_cast<std::int8_t>(f.dim.angle * p2 / 2);
 }
 
-void multiply(Factor& acc, const Factor& f, bool divide) {
+// Every exponent of the product stays within ±8, the range of "^p", so that si_symbol can name
+// any unit read (and the 8-bit exponents cannot wrap).
+std::int8_t add_exponent(int acc, int add, int limit, std::string_view whole) {
+  const int e = acc + add;
+  if (e > limit || e < -limit) fail(whole, "exponents beyond 8 are not supported");
+  return static_cast<std::int8_t>(e);
+}
+
+void multiply(Factor& acc, const Factor& f, bool divide, std::string_view whole) {
   const int s = divide ? -1 : 1;
   acc.mult = divide ? acc.mult / f.mult : acc.mult * f.mult;
   acc.ten2 += s * f.ten2;
-  acc.dim.mass2 = static_cast<std::int8_t>(acc.dim.mass2 + s * f.dim.mass2);
-  acc.dim.length2 = static_cast<std::int8_t>(acc.dim.length2 + s * f.dim.length2);
-  acc.dim.time2 = static_cast<std::int8_t>(acc.dim.time2 + s * f.dim.time2);
-  acc.dim.angle = static_cast<std::int8_t>(acc.dim.angle + s * f.dim.angle);
+  acc.dim.mass2 = add_exponent(acc.dim.mass2, s * f.dim.mass2, 16, whole);
+  acc.dim.length2 = add_exponent(acc.dim.length2, s * f.dim.length2, 16, whole);
+  acc.dim.time2 = add_exponent(acc.dim.time2, s * f.dim.time2, 16, whole);
+  acc.dim.angle = add_exponent(acc.dim.angle, s * f.dim.angle, 8, whole);
 }
 
 Factor parse_factor(std::string_view text) {
@@ -176,6 +188,7 @@ Factor parse_factor(std::string_view text) {
         ++j;
       token = text.substr(i, j - i);
     }
+    if (token.empty()) fail(whole, "'^' must follow a unit symbol");
     int p2 = 2;
     if (j < text.size() && text[j] == '^') {
       std::size_t k = j + 1;
@@ -191,7 +204,7 @@ Factor parse_factor(std::string_view text) {
       if (ptext.empty() || res.ec != std::errc() || res.ptr != last)
         fail(whole, "bad power \"^" + std::string(ptext) + "\"");
       const double twice = 2.0 * p;
-      if (std::abs(twice - std::round(twice)) > 1e-12 || std::abs(twice) > 16)
+      if (!(std::abs(twice) <= 16) || std::abs(twice - std::round(twice)) > 1e-12)  // NaN fails
         fail(whole, "powers must be multiples of 1/2 up to 8");
       p2 = static_cast<int>(std::lround(twice));
       j = k;
@@ -204,7 +217,7 @@ Factor parse_factor(std::string_view text) {
     }
     // A power binds to the last symbol of a juxtaposed group: "kNs^2" is kN·s².
     if (p2 != 2) raise(pieces.back(), p2, whole);
-    for (const Factor& f : pieces) multiply(acc, f, denominator);
+    for (const Factor& f : pieces) multiply(acc, f, denominator, whole);
     expect_term = false;
     i = j;
   }

@@ -1,6 +1,7 @@
 #include "trackdyn/core/case_reader.hpp"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 
@@ -230,6 +231,30 @@ TEST_CASE("case: include merges, the including file wins, problems point into th
              Contains("cannot read the included file"));
 }
 
+TEST_CASE("case: an include reader supplies included files instead of the disk", "[unit][case]") {
+  std::vector<std::string> asked;
+  const IncludeReader from_memory = [&](const std::string& path) -> std::optional<std::string> {
+    asked.push_back(path);
+    if (path == "/mem/vehicle.toml")
+      return std::string("[vehicle]\nwheelset = { radius = \"0.5 m\" }\n");
+    return std::nullopt;
+  };
+  const Case c = read_case_string(std::string("include = [\"vehicle.toml\"]\n") + kMinimalCase,
+                                  "/mem/main.toml", {}, from_memory);
+  CHECK(near(c.vehicles[0].wheelset->radius, 0.46));  // the including file wins
+  REQUIRE(c.includes.size() == 1);
+  CHECK(c.includes[0].path == "/mem/vehicle.toml");
+  // A device or a folder is never opened: the reader is asked, and its answer is final.
+  try {
+    read_case_string("include = [\"/dev/zero\", \".\"]\n", "/mem/main.toml", {}, from_memory);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("cannot read the included file \"/dev/zero\""));
+    CHECK_THAT(e.what(), Contains("cannot read the included file \"/mem/\""));
+  }
+  CHECK(asked == std::vector<std::string>{"/mem/vehicle.toml", "/dev/zero", "/mem/"});
+}
+
 TEST_CASE("case: a train of included vehicles", "[unit][case]") {
   const std::string dir = source_dir() + "/tests/case/data";
   const Case c = read_case(dir + "/train.toml");
@@ -321,4 +346,36 @@ TEST_CASE("case: a missing table is reported against the case file", "[unit][cas
   CHECK_THAT(read_error("[simulation]\nspeed = 10\n[vehicle]\ntype = \"wheelset\"\nwheelset = { "
                         "mass = 1, radius = 1 }\n"),
              Contains("x.toml:1:1: section: missing (required): at least one [[section]]"));
+}
+
+// Each file of a chain including the next one eight times made 8^depth reads: ten files, 10^8
+// reads, took many minutes and gigabytes (an "include bomb"). The reads of one case are bounded.
+TEST_CASE("case: includes that fan out are bounded", "[unit][case][input]") {
+  const IncludeReader chain = [](const std::string& path) -> std::optional<std::string> {
+    const int k = std::stoi(path.substr(path.find_last_of('/') + 1));
+    if (k >= 10) return std::string("title = \"end\"\n");
+    std::string text = "include = [\"" + std::to_string(k + 1) + "\"";
+    for (int i = 1; i < 8; ++i) text += ", \"" + std::to_string(k + 1) + "\"";
+    return text + "]\n";
+  };
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    read_case_string("include = [\"1\"]\n" + std::string(kMinimalCase), "/mem/main.toml", {},
+                     chain);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("more than 256 included files"));
+    CHECK(e.problems().size() == 1);
+  }
+  CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 1.0);
+}
+
+// Found by fuzzing (fuzz_case, AddressSanitizer: bad-free): a vehicle name that was not a string
+// was read from an empty std::optional.
+TEST_CASE("case: a vehicle name that is not a string is an input error", "[unit][case][input]") {
+  const std::string base = std::string(kMinimalCase) + "name = ";
+  for (const char* bad : {"{ stiffness = \"1.2 MN/m\" }", "5", "[\"a\"]"}) {
+    const std::string m = read_error(base + bad + "\n");
+    CHECK_THAT(m, Contains("vehicle.name: expected a string"));
+  }
 }

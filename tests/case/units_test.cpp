@@ -1,6 +1,7 @@
 #include "trackdyn/core/units.hpp"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -147,4 +148,47 @@ TEST_CASE("units: format_quantity round-trips exactly and names the SI unit", "[
       INFO(format_quantity(v, d));
       CHECK(parse_quantity(format_quantity(v, d), d) == v);  // exact: the symbol's factor is 1
     }
+}
+
+// Found by fuzzing (fuzz/fuzz_units.cpp, docs/fuzzing.md): a power with no symbol before it read
+// the last element of an empty vector.
+TEST_CASE("units: a power must follow a unit symbol", "[unit][units][input]") {
+  CHECK(message_of("1200 kg ^2", kMass) ==
+        "expected a mass [kg], got \"1200 kg ^2\": cannot read \"kg ^2\": '^' must follow a unit "
+        "symbol");
+  CHECK_THROWS_AS(parse_unit("^2"), UnitError);
+  CHECK_THROWS_AS(parse_unit("m/^2"), UnitError);
+}
+
+// Found by fuzzing: exponents were summed in 8 bits, so sixteen "m^8" wrapped round to a plain
+// number, and "t t t t t t t t t t" gave kg^30, which no unit text can name.
+TEST_CASE("units: a unit's exponents are at most 8", "[unit][units][input]") {
+  std::string wraps = "2";
+  for (int k = 0; k < 16; ++k) wraps += " m^8";
+  CHECK_THROWS_AS(parse_quantity(wraps, kDimensionless), UnitError);
+  CHECK(message_of("1 m^8 m", kSecondMoment).find("exponents beyond 8") != std::string::npos);
+  CHECK(message_of("1 m/tttttttth tt", kDimensionless).find("exponents beyond 8") !=
+        std::string::npos);
+  CHECK(parse_unit("m^8").dimension == Dimension{0, 16, 0, 0});
+  CHECK(parse_unit("m^4 m^4").dimension == Dimension{0, 16, 0, 0});
+}
+
+// "^nan" passed both power checks (NaN compares false) and lround(NaN) gave the power 0, so
+// "5 m^nan" read as the plain number 5.
+TEST_CASE("units: a power that is not a number is rejected", "[unit][units][input]") {
+  CHECK(message_of("5 m^nan", kDimensionless).find("multiples of 1/2 up to 8") != std::string::npos);
+  CHECK_THROWS_AS(parse_unit("m^-nan"), UnitError);
+  CHECK_THROWS_AS(parse_unit("m^inf"), UnitError);
+}
+
+// A juxtaposed symbol was split by trying every substring, so a long one took quadratic time
+// (16 000 characters: 16 s, 20 000: 25 s); a piece is at most 5 bytes ("µrad"), so splitting is linear.
+TEST_CASE("units: a long juxtaposed symbol is read in linear time", "[unit][units][input]") {
+  const std::string long_unit = "1 " + std::string(20000, 'm');
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(message_of(long_unit.c_str(), kLength).find("exponents beyond 8") != std::string::npos);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(seconds < 1.0);  // linear: under 1 ms
+  CHECK(parse_unit("µradmin").factor == Approx(60e-6));  // the longest piece, then another
 }
