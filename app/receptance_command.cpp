@@ -146,7 +146,7 @@ int cmd_receptance(int argc, char** argv) {
   }
 
   if (!o.output.empty()) {
-    core::H5Writer w(o.output);
+    core::H5Writer w(core::writing_path(o.output));
     core::write_case_header(w, c);
     w.write("/receptance/frequency", f, "Hz");
     std::vector<double> point(2 * f.size());
@@ -166,7 +166,7 @@ int cmd_receptance(int argc, char** argv) {
                     "modal dynamic stiffness of the track without the vehicle, linearised at the self-weight "
                     "state; residual flexibility in series with the pads and at x (core/receptance.hpp)");
     w.set_attribute("/", "status", "complete");
-    w.close();
+    core::close_and_publish(w, o.output);
     std::cout << "Wrote " << o.output << "\n";
   }
   return 0;

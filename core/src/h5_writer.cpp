@@ -1,5 +1,9 @@
 #include "trackdyn/core/h5_writer.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -593,6 +597,19 @@ bool h5_object_exists(const std::string& file, const std::string& object_path) {
   H5Fclose(f);
   H5Eclear2(H5E_DEFAULT);
   return found;
+}
+
+std::string writing_path(const std::string& output) {
+  const std::string suffix = ".part";
+  const bool is_part = output.size() >= suffix.size() &&
+                       output.compare(output.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return is_part ? output : output + suffix;
+}
+
+void close_and_publish(H5Writer& h5, const std::string& output) {
+  h5.close();
+  if (h5.path() != output && std::rename(h5.path().c_str(), output.c_str()) != 0)
+    throw OutputError("cannot rename " + h5.path() + " to " + output + ": " + std::strerror(errno));
 }
 
 }  // namespace trackdyn::core

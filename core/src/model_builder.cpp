@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <iomanip>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -21,6 +22,13 @@
 namespace trackdyn::core {
 
 namespace {
+
+/// Positions and ratios in messages: six significant digits ("0.5", "16.5"), not "%f" noise or a round-trip tail.
+std::string six_digits(double v) {
+  std::ostringstream os;
+  os << std::setprecision(6) << v;
+  return os.str();
+}
 
 /// Range of the wheel-pad residual cross terms [m] and the start of their taper. The kernel r(d) of a sharp
 /// wavenumber cut-off does not decay fast: it oscillates with an amplitude of a few % of r(0) out to metres
@@ -574,7 +582,7 @@ BuiltModel build_model(const Case& c) {
   // The rail's Poisson ratio: given, or that of isotropic steel with the rail's own E and G (case.hpp).
   const double rail_nu = c.rail.poisson_ratio.value_or(rs.youngs_modulus / (2.0 * rs.shear_modulus) - 1.0);
   if (!(rail_nu > -1.0 && rail_nu <= 0.5))
-    problem("rail.poisson_ratio", "E / (2 G) - 1 = " + std::to_string(rail_nu) +
+    problem("rail.poisson_ratio", "E / (2 G) - 1 = " + six_digits(rail_nu) +
                                       " from rail.youngs_modulus and rail.shear_modulus is not in (-1, 0.5]; "
                                       "give rail.poisson_ratio");
   m.contact.resize(static_cast<std::size_t>(m.vehicle->num_wheelsets()));
@@ -612,15 +620,15 @@ BuiltModel build_model(const Case& c) {
   info.end = c.simulation.end.value_or(hi);
   if (info.start < lo - 1e-9)
     problem("simulation.start", "wheelset " + std::to_string(nw) + " would start " +
-                                    std::to_string(info.start + rear) + " m from the rail's start, less than " +
-                                    "track.end_clearance = " + std::to_string(c.track.end_clearance) + " m");
+                                    six_digits(info.start + rear) + " m from the rail's start, less than " +
+                                    "track.end_clearance = " + six_digits(c.track.end_clearance) + " m");
   if (info.end > hi + 1e-9)
-    problem("simulation.end", "wheelset 1 would end " + std::to_string(info.rail_length - info.end) +
+    problem("simulation.end", "wheelset 1 would end " + six_digits(info.rail_length - info.end) +
                                   " m from the rail's end, less than track.end_clearance = " +
-                                  std::to_string(c.track.end_clearance) + " m");
+                                  six_digits(c.track.end_clearance) + " m");
   if (info.end < info.start)
-    problem("simulation.end", "the run ends (" + std::to_string(info.end) + " m) before it starts (" +
-                                  std::to_string(info.start) + " m): the rails are too short for the vehicle");
+    problem("simulation.end", "the run ends (" + six_digits(info.end) + " m) before it starts (" +
+                                  six_digits(info.start) + " m): the rails are too short for the vehicle");
   m.x_start = info.start;
   info.window_start = c.summary.window_start.value_or(info.start + 3.0);
   info.window_end = c.summary.window_end.value_or(info.end);

@@ -31,22 +31,6 @@ namespace {
 
 constexpr int kSchemaVersion = 1;
 
-/// The file a run writes until it is closed (docs/outputs.md): OUT.part beside OUT, so that OUT never holds an
-/// incomplete file; a path that already ends in ".part" (a sweep's child) is written as given.
-std::string writing_path(const std::string& output) {
-  const std::string suffix = ".part";
-  const bool is_part = output.size() >= suffix.size() &&
-                       output.compare(output.size() - suffix.size(), suffix.size(), suffix) == 0;
-  return is_part ? output : output + suffix;
-}
-
-/// Closes the file and moves it to its final path; rename(2) within one folder is atomic.
-void close_and_publish(H5Writer& h5, const std::string& output) {
-  h5.close();
-  if (h5.path() != output && std::rename(h5.path().c_str(), output.c_str()) != 0)
-    throw OutputError("cannot rename " + h5.path() + " to " + output + ": " + std::strerror(errno));
-}
-
 /// The bytes of a file a case reads, for case_hash; a file that cannot be read hashes as a marker, and the run
 /// itself reports it.
 std::string file_bytes(const std::string& path) {

@@ -340,7 +340,9 @@ TEST_CASE("append does not allocate", "[unit]") {
   CHECK(read_dataset(file.path(), "/time").size() == 5 * 2048 + 1);
 }
 
-TEST_CASE("a file flushed but never closed is readable (interrupted run)", "[unit]") {
+// A flush leaves a consistent file while nothing writes after it. A process killed during a write may still leave an
+// unreadable file (HDF5 1.10 without SWMR has no crash consistency): runs write OUT.part (docs/outputs.md).
+TEST_CASE("a flushed file, copied before the next write, reads back with its rows and attributes", "[unit]") {
   TempFile file("partial");
   TempFile copy("partial_copy");
   constexpr std::size_t kFirst = 2048 + 300;  // more than a block of /contact/force, a partial block of /time

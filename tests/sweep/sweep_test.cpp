@@ -116,7 +116,7 @@ TEST_CASE("grid_column: quantities in SI with one SI unit, else text", "[unit]")
   CHECK(v.units == "m/s");
   CHECK_THAT(v.si[0], trackdyn::test::WithinRel(100.0 / 3.6, kUnitRel));
   CHECK(v.si[1] == 50.0);
-  CHECK(v.si[2] == 30.0);  // a plain number is SI
+  CHECK(v.si[2] == 30.0);  // a plain number: SI (only dimensionless keys take one; the reader refuses it here)
 
   const GridColumn k = grid_column("section.bridge.usp.stiffness", {"\"50 kN/mm\"", "\"0.2 GN/m\""});
   REQUIRE(k.numeric);

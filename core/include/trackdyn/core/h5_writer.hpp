@@ -125,4 +125,11 @@ std::vector<double> read_numeric_attribute(const std::string& file, const std::s
 /// Whether `object_path` (a group or dataset) exists in `file`; false also when the file is unreadable.
 bool h5_object_exists(const std::string& file, const std::string& object_path);
 
+/// The path a file is written at until it is closed (docs/outputs.md): OUT.part beside OUT, so that OUT never
+/// holds an incomplete file; a path that already ends in ".part" (a sweep's child) is written as given.
+std::string writing_path(const std::string& output);
+
+/// Closes `h5` and moves it to `output`; rename(2) within one folder is atomic. Throws OutputError.
+void close_and_publish(H5Writer& h5, const std::string& output);
+
 }  // namespace trackdyn::core
