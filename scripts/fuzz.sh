@@ -16,6 +16,7 @@ build=${BUILD_DIR:-$root/build-fuzz}
 runs=${FUZZ_RUNS:-1000000}
 seconds=${FUZZ_SECONDS:-1800}
 read -r -a harnesses <<<"${FUZZ_HARNESSES:-case units csv override}"
+"$root/scripts/install_deps.sh" clang-14 libclang-rt-14-dev llvm-14
 for tool in clang-14 clang++-14; do
   command -v "$tool" >/dev/null || { echo "fuzz.sh: $tool not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 2; }
 done

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every build, test and post-processing dependency from Debian 12 packages. Idempotent: packages that
-# are already installed are skipped, and apt is not touched at all when nothing is missing.
+# are already installed are skipped, and apt is not touched at all when nothing is missing. Arguments name further
+# packages a particular script needs (scripts/fuzz.sh: clang-14 and its fuzzer runtime).
 set -euo pipefail
 packages=(
   build-essential cmake git pkg-config
@@ -8,6 +9,7 @@ packages=(
   python3 python3-numpy python3-h5py python3-matplotlib python3-pytest
   jupyter-nbconvert python3-ipykernel
   libopenmpi-dev openmpi-bin
+  "$@"
 )
 missing=()
 for p in "${packages[@]}"; do
