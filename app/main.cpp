@@ -15,6 +15,7 @@
 #include "trackdyn/core/case_keys.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/model_builder.hpp"
 #include "trackdyn/core/receptance.hpp"
 #include "trackdyn/core/rhs.hpp"
@@ -248,7 +249,8 @@ int cmd_run(const Args& a) {
   std::signal(SIGTERM, on_signal);
   const RunSummary s = run_case(c, opt);
   const int nw = static_cast<int>(s.static_force.size() / 2);
-  std::cout << "Wrote " << opt.output << " (" << s.status << ", " << s.steps << " steps, " << std::fixed
+  // Only a complete run takes the final path; an interrupted one stays OUT.part (docs/outputs.md).
+  std::cout << "Wrote " << (s.status == "complete" ? opt.output : core::writing_path(opt.output)) << " (" << s.status << ", " << s.steps << " steps, " << std::fixed
             << std::setprecision(2) << s.wall_seconds << " s)\n";
   std::cout << "wheelset rail  static [kN]  max [kN]  min [kN]  overload  unload  no contact [ms]\n";
   std::string outside;  // wheelsets that never entered the window: their extremes are missing (NaN)

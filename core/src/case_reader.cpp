@@ -666,19 +666,23 @@ RailSettings read_rail(Tab t) {
                              kArea,   kSecondMoment, kDimensionless};
   for (std::size_t i = 0; i < std::size(kProps); ++i) {
     auto& field = r.*(kProps[i].second);
+    t.note(kProps[i].first, "", "that of rail.profile", units::si_symbol(kDims[i]).empty()
+                                                              ? "> 0"
+                                                              : "> 0 " + units::si_symbol(kDims[i]));
     field = t.quantity_opt(kProps[i].first, kDims[i]);
     if (field) t.positive(kProps[i].first, *field, kDims[i]);
   }
   if (r.shear_coefficient && *r.shear_coefficient > 1.0)
     t.check(false, "shear_coefficient", "in (0, 1]", *r.shear_coefficient, kDimensionless);
+  t.note("poisson_ratio", "", "E / (2 G) - 1 of the rail", "in (-1, 0.5]");
   r.poisson_ratio = t.quantity_opt("poisson_ratio", kDimensionless);
   if (r.poisson_ratio)
     t.check(*r.poisson_ratio > -1.0 && *r.poisson_ratio <= 0.5, "poisson_ratio", "in (-1, 0.5]",
             *r.poisson_ratio, kDimensionless);
   r.damping = read_damping(t, r.damping);
   r.max_frequency = t.quantity("max_frequency", kFrequency, r.max_frequency);
-  t.check(r.max_frequency > 0.0 && r.max_frequency <= kMaxModeFrequency, "max_frequency", "in (0, 20000]",
-          r.max_frequency, kFrequency);
+  t.check(r.max_frequency > 0.0 && r.max_frequency <= kMaxModeFrequency, "max_frequency",
+          "in (0, " + format_number(kMaxModeFrequency) + "]", r.max_frequency, kFrequency);
   r.static_correction = t.boolean("static_correction", r.static_correction);
   t.finish();
   return r;
@@ -707,7 +711,8 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
   }
   t.check(s.shear_coefficient <= 1.0, "shear_coefficient", "in (0, 1]", s.shear_coefficient,
           kDimensionless);
-  t.check(s.max_frequency <= kMaxModeFrequency, "max_frequency", "in (0, 20000]", s.max_frequency, kFrequency);
+  t.check(s.max_frequency <= kMaxModeFrequency, "max_frequency", "in (0, " + format_number(kMaxModeFrequency) + "]",
+          s.max_frequency, kFrequency);
   s.damping = read_damping(t, def.damping);
   const long long bed = t.integer("bed_points", def.bed_points);
   t.note("bed_points", "", "", "1.." + std::to_string(kMaxBedPoints));

@@ -325,7 +325,7 @@ void check_output_fits(const SizeEstimate& est, const std::string& path) {
   if (!(est.output_bytes > free)) return;
   // Not enough room is a file-system condition (exit 3, like a disk that fills during the run), not bad input;
   // the message names the key that sizes the file so that the user can shrink it.
-  throw OutputError("the run file " + path + " would take about " + bytes_text(est.output_bytes) + " (" +
+  throw OutputError("the run file " + path + " would take up to about " + bytes_text(est.output_bytes) + " (" +
                     count_text(est.samples) + " samples, uncompressed), more than the " + bytes_text(free) +
                     " free there: free some space, or lower simulation.output_rate");
 }
@@ -650,9 +650,11 @@ BuiltModel build_model(const Case& c) {
   if (!c.wheel_defects.empty()) {
     m.wheel_defects.resize(nw);
     for (int k = 0; k < nw; ++k) m.wheel_defects[k].x0 = info.start + m.vehicle->wheelset_x(k);
-    for (const WheelDefect& d : c.wheel_defects) {
+    for (std::size_t i = 0; i < c.wheel_defects.size(); ++i) {
+      const WheelDefect& d = c.wheel_defects[i];
+      const std::string table = "wheel_defect[" + std::to_string(i + 1) + "]";
       if (d.wheelset < 0 || d.wheelset >= nw) {
-        problem("wheel_defect.wheelset", "expected 0.." + std::to_string(nw - 1));
+        problem(table + ".wheelset", "expected 0.." + std::to_string(nw - 1));
         continue;
       }
       WheelsetExcitation& e = m.wheel_defects[d.wheelset];
@@ -665,7 +667,13 @@ BuiltModel build_model(const Case& c) {
           // The flat must fit on its wheel (a chord < 2 R, an arc < 2 pi R): the reader cannot check it, it
           // does not know the wheelset's radius.
           const std::vector<std::string> bad = flat.validate();
-          for (const std::string& msg : bad) problem("", msg);
+          // contact::WheelFlat names the key ("wheel_defect.length: ..."); the entry's number is added here.
+          for (const std::string& msg : bad) {
+            const std::size_t colon = msg.find(": ");
+            const std::string key = colon == std::string::npos ? table : msg.substr(0, colon);
+            problem(key.rfind("wheel_defect.", 0) == 0 ? table + key.substr(12) : table,
+                    colon == std::string::npos ? msg : msg.substr(colon + 2));
+          }
           if (bad.empty()) e.wheel[r].add(flat);
           if (!bad.empty()) break;  // once per defect, not per wheel
         } else

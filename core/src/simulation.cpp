@@ -561,7 +561,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     if (h5) {
       h5->flush();
       h5->set_attribute("/", "status", "partial");
-      close_and_publish(*h5, options.output);  // complete as a file, marked partial
+      h5->close();  // closed and marked partial, it stays OUT.part: only a complete run takes the final path
     }
     throw;
   }
@@ -575,7 +575,10 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     h5->write("/contact/static_force", static_force, {static_cast<hsize_t>(nw), 2}, "N");
     write_summary(*h5, s, nw);
     h5->set_attribute("/", "status", status);
-    close_and_publish(*h5, options.output);
+    if (status == "complete")
+      close_and_publish(*h5, options.output);
+    else
+      h5->close();  // interrupted: a closed, readable OUT.part marked partial (docs/outputs.md)
   }
   return s;
 }

@@ -12,6 +12,9 @@ trackdyn_limit_test(rail_1mhz "rail.max_frequency=1 MHz" "rail.max_frequency: ex
 trackdyn_limit_test(rail_100khz "rail.max_frequency=100 kHz" "rail.max_frequency: expected in \\(0, 20000\\] Hz")
 trackdyn_limit_test(sleeper_1mhz "sleeper.max_frequency=1 MHz" "sleeper.max_frequency: expected in \\(0, 20000\\] Hz")
 trackdyn_limit_test(bed_points_10000 "sleeper.bed_points=10000" "sleeper.bed_points: expected an integer in 1..1000, got 10000")
+# ASan reserves terabytes of address space for its shadow memory, so an address-space limit cannot be tested under
+# a sanitizer build.
+if(NOT TRACKDYN_SANITIZE)
 # Within the hard bounds but too big for the memory this process may take (an address-space limit of 3 GB):
 # the estimate names the key and the parts.
 add_test(NAME cli_limit_memory COMMAND sh -c
@@ -19,12 +22,13 @@ add_test(NAME cli_limit_memory COMMAND sh -c
          ${td} ${transition})
 set_tests_properties(cli_limit_memory PROPERTIES TIMEOUT 10 PASS_REGULAR_EXPRESSION
   "sleeper.bed_points: the model would need about [0-9.]+ GB of memory \\(.*static Jacobian.*more than the [0-9.]+ [MG]B available.*exit status 1\n")
+endif()
 # The run file must fit the space for it (a 1 MB file-size limit here): refused before the file is created.
 add_test(NAME cli_limit_output COMMAND sh -c
          "rm -f \"$2\"; ulimit -f 2000; \"$0\" run \"$1\" -o \"$2\" 2>&1; echo \"exit status $?\"; ls \"$2\" 2>&1"
          ${td} ${transition} ${CMAKE_CURRENT_BINARY_DIR}/limit_output.h5)
 set_tests_properties(cli_limit_output PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
-  "file error: the run file .*limit_output.h5 would take about [0-9.]+ MB \\([0-9.e+]+ samples, uncompressed\\), more than the [0-9.]+ MB free there: free some space, or lower simulation.output_rate\nexit status 3\nls: cannot access")
+  "file error: the run file .*limit_output.h5 would take up to about [0-9.]+ MB \\([0-9.e+]+ samples, uncompressed\\), more than the [0-9.]+ MB free there: free some space, or lower simulation.output_rate\nexit status 3\nls: cannot access")
 # `check` prints the estimates.
 add_test(NAME cli_check_size COMMAND ${td} check ${transition})
 set_tests_properties(cli_check_size PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
@@ -47,4 +51,4 @@ add_test(NAME cli_wheel_flat_too_long COMMAND sh -c
          "\"$0\" check \"$1\" --set \"wheel_defect=[{wheelset = 0, length = \\\"2 m\\\", depth = \\\"0.3 mm\\\"}]\" 2>&1; echo \"exit status $?\""
          ${td} ${transition})
 set_tests_properties(cli_wheel_flat_too_long PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
-  "wheel_defect.length: expected in \\(0, 0.92\\) m \\(the diameter 2 R, a sharp flat is a chord of a wheel of radius R = 0.46 m\\), got 2 m.*exit status 1\n")
+  "wheel_defect\\[1\\]\\.length: expected in \\(0, 0.92\\) m \\(the diameter 2 R, a sharp flat is a chord of a wheel of radius R = 0.46 m\\), got 2 m.*exit status 1\n")

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A single `trackdyn run` never leaves an incomplete file at its final path (issue 9, finding 5): it writes
 # OUT.part and renames it once closed; `-o X.part` is written as given; SIGINT and SIGTERM close the file (status
-# partial, renamed) and exit 130 and 143 (finding 9); SIGKILL leaves only OUT.part, and an earlier OUT untouched.
+# partial, left as OUT.part: only a complete run takes the final path) and exit 130 and 143 (finding 9); SIGKILL leaves only OUT.part, and an earlier OUT untouched.
 # usage: run_output.sh TRACKDYN SOURCE_DIR
 td=$1; src=$2
 source "$(dirname "$0")/common.sh"
@@ -34,7 +34,7 @@ sleep 0.5
 kill -KILL "$pid"; wait "$pid" 2> /dev/null || true
 [ ! -e fresh.h5 ] || fail "kill -9 left a file at the final path fresh.h5"
 
-# SIGINT and SIGTERM: exit 128 + signal; the file is closed, marked partial and renamed.
+# SIGINT and SIGTERM: exit 128 + signal; the file is closed and marked partial, and stays OUT.part.
 for sig in INT TERM; do
   want=$([ $sig = INT ] && echo 130 || echo 143)
   "$td" run long.toml -o sig$sig.h5 > sig$sig.txt 2>&1 &
@@ -44,7 +44,7 @@ for sig in INT TERM; do
   kill -$sig "$pid"
   rc=0; wait "$pid" || rc=$?
   [ "$rc" -eq "$want" ] || { cat sig$sig.txt; fail "SIG$sig: expected exit $want, got $rc"; }
-  grep -q "^Wrote sig$sig.h5 (partial" sig$sig.txt || { cat sig$sig.txt; fail "SIG$sig: no 'Wrote ... (partial'"; }
-  [ ! -e sig$sig.h5.part ] && [ "$(attr sig$sig.h5 status)" = partial ] || fail "SIG$sig: expected a closed partial file"
+  grep -q "^Wrote sig$sig.h5.part (partial" sig$sig.txt || { cat sig$sig.txt; fail "SIG$sig: no 'Wrote ....part (partial'"; }
+  [ ! -e sig$sig.h5 ] && [ "$(attr sig$sig.h5.part status)" = partial ] || fail "SIG$sig: expected a closed partial .part and no final file"
 done
 echo "robust_run_output: ok"

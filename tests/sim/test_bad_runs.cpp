@@ -95,7 +95,9 @@ TEST_CASE("bad runs: each fails at its stage with its message and leaves no comp
       CHECK(message.find(needle) != std::string::npos);
     }
     CHECK(lines >= 1);
-    const std::string status = file_status(out);
+    // A failed run never takes the final path; what it wrote stays OUT.part, marked partial (docs/outputs.md).
+    CHECK_FALSE(fs::exists(out));
+    const std::string status = file_status(out.string() + ".part");
     INFO("output status '" << status << "'");
     CHECK((status.empty() || status == "partial"));
   }
@@ -145,5 +147,6 @@ TEST_CASE("bad runs: a state that turns non-finite stops the run with exit-2 sem
   INFO(message);
   CHECK(message.find("the state turned non-finite") != std::string::npos);
   CHECK(block.rfind("rail", 0) == 0);  // the growing modes are the rail's
-  CHECK(file_status(out) == "partial");
+  CHECK_FALSE(fs::exists(out));  // only a complete run takes the final path
+  CHECK(file_status(out.string() + ".part") == "partial");
 }
