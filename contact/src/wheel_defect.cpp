@@ -105,7 +105,9 @@ std::size_t WheelProfile::segment(double theta, double& t0, double& t1, double& 
                                   double& e1) const {
   const double phi = angle_.front() + wrap(theta - angle_.front());
   const auto it = std::upper_bound(angle_.begin(), angle_.end(), phi);
-  const std::size_t i = static_cast<std::size_t>(it - angle_.begin()) - 1;  // angle_[i] <= φ
+  // angle_[i] <= φ. φ below the first angle (a rounding of front + wrap, or a NaN angle) takes the first segment
+  // rather than index -1.
+  const std::size_t i = it == angle_.begin() ? 0 : static_cast<std::size_t>(it - angle_.begin()) - 1;
   t0 = angle_[i];
   e0 = depth_[i];
   if (i + 1 < angle_.size()) {

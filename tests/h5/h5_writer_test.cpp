@@ -22,23 +22,10 @@
 #include "approx.hpp"
 #include "trackdyn/core/error.hpp"
 
-// Counts every C++ allocation of this program, to prove that append() does not allocate. GCC 12 takes the
-// std::free of a replaced operator delete for a mismatch with the built-in operator new (a false positive of
-// -Wmismatched-new-delete: both operators are replaced together here).
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n > 0 ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+// Counts every C++ allocation of this program, to prove that append() does not allocate (the shared counter,
+// which also keeps AddressSanitizer builds free of false alloc-dealloc reports).
+#include "allocation_counter.hpp"
+using trackdyn::test::g_allocations;
 
 namespace {
 
