@@ -157,6 +157,38 @@ std::vector<std::string> LinearContact::validate() const {
   return {"contact.stiffness: expected > 0 N/m, got " + number(stiffness)};
 }
 
+SeriesContact WheelRailContact::series(double delta_c, double r) const {
+  SeriesContact out;
+  if (model == ContactModel::kLinear) {
+    const double kc = linear.stiffness;
+    out.force = kc * delta_c / (1.0 + kc * r);
+    out.delta = out.force / kc;
+    return out;
+  }
+  double d = delta_c;
+  if (delta_c > 0.0 && r > 0.0) {  // open: no force, so no deflection of the flexibility
+    const double c_h = hertz.constant;
+    for (int it = 0; it < 50; ++it) {
+      const double s = std::sqrt(d);
+      const double h = d + r * c_h * d * s - delta_c;
+      const double step = h / (1.0 + 1.5 * r * c_h * s);
+      d -= step;
+      if (std::abs(step) <= 1e-15 * delta_c) break;
+    }
+  }
+  out.delta = d;
+  out.force = hertz.force(d);
+  return out;
+}
+
+WheelRailContact WheelRailContact::secant_at_load(double load) const {
+  WheelRailContact out = *this;
+  if (model != ContactModel::kHertz) return out;
+  out.model = ContactModel::kLinear;
+  out.linear.stiffness = std::cbrt(hertz.constant * hertz.constant * load);
+  return out;
+}
+
 std::vector<std::string> WheelRailContact::validate() const {
   return model == ContactModel::kHertz ? hertz.validate() : linear.validate();
 }

@@ -1,11 +1,21 @@
 #include "trackdyn/contact/railpad.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "number.hpp"
 
 namespace trackdyn::contact {
 using detail::number;
+
+double Railpad::steepest_stiffness() const {
+  double k = stiffness > 0 ? stiffness : 0.0;
+  if (curve) {
+    const std::vector<double>& xs = curve->x();
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i) k = std::max(k, curve->slope(xs[i]));
+  }
+  return k;
+}
 
 std::vector<std::string> Railpad::validate() const {
   std::vector<std::string> problems;

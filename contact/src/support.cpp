@@ -23,7 +23,7 @@ std::vector<std::string> SupportPoint::validate() const {
     finite_at_least(c_usp, 0.0, false, "usp damping", "N s/m");
     // Open, the node follows ż_n = ż_s + (k_u/c_u)(z_s − z_n): with c_u = 0 and c_b > 0 the node
     // equation is singular on opening (SPEC §3).
-    if (c_usp == 0.0 && c_ballast > 0.0)
+    if (usp_damping_missing(c_usp, c_ballast))
       problems.push_back("usp damping: expected > 0 N s/m with ballast damping " +
                          number(c_ballast) + " N s/m, got 0");
   }
@@ -72,6 +72,33 @@ double static_force(const SupportPoint& p, double z_s, double* tangent) {
   const bool closed = p.bilateral() || z_s > p.gap;
   if (tangent) *tangent = closed ? k_eq : 0.0;
   return closed ? k_eq * (z_s - p.gap) : 0.0;
+}
+
+std::complex<double> complex_stiffness(const SupportPoint& p, double omega) {
+  const std::complex<double> kb(p.k_ballast, omega * p.c_ballast);
+  if (!p.has_usp) return kb;
+  const std::complex<double> ku(p.k_usp, omega * p.c_usp);
+  return ku * kb / (ku + kb);
+}
+
+double node_rate_constant(const SupportPoint& p) {
+  return p.node_is_state() ? (p.k_usp + p.k_ballast) / (p.c_usp + p.c_ballast) : 0.0;
+}
+
+double stored_energy(const SupportPoint& p, double z_s, double z_n) {
+  if (!p.has_usp) return 0.5 * p.k_ballast * (z_s - p.gap) * (z_s - p.gap);
+  if (!p.node_is_state()) z_n = static_node(p, z_s);
+  return 0.5 * p.k_usp * (z_s - z_n) * (z_s - z_n) + 0.5 * p.k_ballast * (z_n - p.gap) * (z_n - p.gap);
+}
+
+double dissipated_power(const SupportPoint& p, double z_s, double zdot_s, double z_n) {
+  if (p.node_is_state()) {
+    const SupportResponse resp = evaluate(p, z_s, zdot_s, z_n);
+    return p.c_usp * (zdot_s - resp.node_rate) * (zdot_s - resp.node_rate) +
+           p.c_ballast * resp.node_rate * resp.node_rate;
+  }
+  if (!p.has_usp) return p.c_ballast * zdot_s * zdot_s;
+  return 0.0;
 }
 
 double static_node(const SupportPoint& p, double z_s) {

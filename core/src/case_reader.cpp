@@ -14,6 +14,7 @@
 #include "trackdyn/core/case_keys.hpp"
 #include "trackdyn/core/case_override.hpp"
 #include "trackdyn/core/units.hpp"
+#include "trackdyn/contact/support.hpp"
 #include "trackdyn/modes/rail_profiles.hpp"
 
 namespace trackdyn::core {
@@ -837,9 +838,8 @@ struct CaseReader {
       if (usp.has("stiffness")) usp.positive("stiffness", u.stiffness, kStiffness);
       u.damping = usp.quantity("damping", kDamping, 0.0);
       usp.nonnegative("damping", u.damping, kDamping);
-      // SPEC §3: closed-contact node equation divides by c_u + c_b; with c_b > 0 the open state
-      // needs c_u > 0.
-      if (u.damping <= 0.0 && s.ballast.damping > 0.0)
+      // The open node's equation divides by c_u (the law's own rule, contact/support.hpp).
+      if (contact::usp_damping_missing(u.damping, s.ballast.damping))
         usp.problem(usp.has("damping") ? "damping" : "stiffness",
                     "a USP on damped ballast needs damping > 0 N s/m (SPEC 3, the interface node's "
                     "equation)");

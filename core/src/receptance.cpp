@@ -19,16 +19,6 @@ namespace {
 using Complex = std::complex<double>;
 using Matrix2c = Eigen::Matrix2cd;
 
-/// Complex stiffness of one bed point's support stack (SPEC §3 "Support stack"): the ballast k_b + iω c_b, or
-/// the USP in series with it through the massless node, K_u K_b / (K_u + K_b) (the node's equation
-/// (c_u + c_b) ż_n = k_u (z_s − z_n) + c_u ż_s − k_b z_n at e^{iωt} gives z_n = K_u z_s / (K_u + K_b)).
-Complex bed_stiffness(const contact::SupportPoint& p, double omega) {
-  const Complex kb(p.k_ballast, omega * p.c_ballast);
-  if (!p.has_usp) return kb;
-  const Complex ku(p.k_usp, omega * p.c_usp);
-  return ku * kb / (ku + kb);
-}
-
 }  // namespace
 
 std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
@@ -40,10 +30,11 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
     for (const contact::SupportPoint& p : s.bed) any_gap = any_gap || p.gap > 0.0;
     any_curve = any_curve || s.pad.curve != nullptr;
   }
+  const double r0 = m.rail.residual_flexibility;
   if (pad_tangent) {
     pad_tangent->assign(static_cast<std::size_t>(2 * ns), 0.0);
     for (int i = 0; i < ns; ++i)
-      for (int r = 0; r < 2; ++r) (*pad_tangent)[2 * i + r] = m.sleepers[i].pad.tangent_stiffness(0.0);
+      for (int r = 0; r < 2; ++r) (*pad_tangent)[2 * i + r] = m.sleepers[i].pad.series_tangent(0.0, r0);
   }
   const bool solve = m.gravity && (any_gap || any_curve);
   if (solved) *solved = solve;
@@ -71,11 +62,10 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
       closed[i].push_back(p.bilateral() || contact::static_force(p, z_s, nullptr) > 0.0);
     }
     if (pad_tangent && site.pad.curve) {
-      const double r0 = track.rail.residual_flexibility;
       for (int r = 0; r < 2; ++r) {
         // the curve's argument in rhs.cpp: the pad's own compression chi - r0 S
         const double chi = ws.seat_u[r][i] - ws.sleeper_seat_u[2 * i + r];
-        (*pad_tangent)[2 * i + r] = site.pad.tangent_stiffness(chi - r0 * ws.pad_spring[2 * i + r]);
+        (*pad_tangent)[2 * i + r] = site.pad.series_tangent(chi - r0 * ws.pad_spring[2 * i + r], r0);
       }
     }
   }
@@ -109,8 +99,7 @@ PointReceptance::PointReceptance(const Model& m, double x, int rail, bool use_sy
   for (int j = 0; j < ns; ++j) {
     Sleeper& s = sleepers_[j];
     s.type = m.sleepers[j].type;
-    for (int r = 0; r < 2; ++r) s.k_e[r] = tangent[2 * j + r] / (1.0 + tangent[2 * j + r] * r0_);
-    s.c_p = m.sleepers[j].pad.damping;
+    for (int r = 0; r < 2; ++r) s.k_e[r] = tangent[2 * j + r];
     const SleeperType& type = m.sleeper_types[s.type];
     for (std::size_t b = 0; b < closed[j].size(); ++b) {
       if (!closed[j][b]) {
@@ -173,10 +162,10 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
     Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(n, n);
     for (int k = 0; k < n; ++k) a(k, k) = Complex(type.coeff.omega2[k] - w2, w * type.coeff.c[k]);
     for (std::size_t grp = 0; grp < s.group_point.size(); ++grp)
-      a += bed_stiffness(s.group_point[grp], w) * s.group_bed[grp].cast<Complex>();
+      a += contact::complex_stiffness(s.group_point[grp], w) * s.group_bed[grp].cast<Complex>();
     Matrix2c kappa = Matrix2c::Zero(), ke = Matrix2c::Zero();
     for (int r = 0; r < 2; ++r) {
-      kappa(r, r) = Complex(s.k_e[r], w * s.c_p);
+      kappa(r, r) = m_.sleepers[j].pad.complex_stiffness(w, s.k_e[r]);
       ke(r, r) = s.k_e[r];
     }
     const Eigen::MatrixXcd psi = type.seat.cast<Complex>();  // 2 x n
@@ -240,7 +229,7 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
       ur -= g[j] * f[r];
       if (cross_[j] != 0.0) {
         Eigen::Matrix2cd kappa = Matrix2c::Zero();
-        for (int k = 0; k < 2; ++k) kappa(k, k) = Complex(sleepers_[j].k_e[k], w * sleepers_[j].c_p);
+        for (int k = 0; k < 2; ++k) kappa(k, k) = m_.sleepers[j].pad.complex_stiffness(w, sleepers_[j].k_e[k]);
         const Eigen::Vector2cd seat = t[j] * (kappa * uj + Eigen::Vector2cd(sleepers_[j].k_e[0] * rho[0],
                                                                             sleepers_[j].k_e[1] * rho[1]));
         const Complex spring = sleepers_[j].k_e[r] * (uj[r] - seat[r] + rho[r]);

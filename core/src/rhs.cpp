@@ -9,33 +9,15 @@ namespace trackdyn::core {
 
 namespace {
 
-/// Hertz contact in series with the rail's residual flexibility r (static correction): the
-/// compression δ solves δ + r C δ^{3/2} = δ_m, δ_m the compression computed with the retained modes
-/// alone. h(δ) is increasing and convex, so Newton from δ_m converges monotonically from above.
-double series_hertz_compression(double delta_m, double c_h, double r) {
-  if (delta_m <= 0.0) return delta_m;  // open: no force, so no residual deflection
-  if (r <= 0.0) return delta_m;
-  double d = delta_m;
-  for (int it = 0; it < 50; ++it) {
-    const double s = std::sqrt(d);
-    const double h = d + r * c_h * d * s - delta_m;
-    const double step = h / (1.0 + 1.5 * r * c_h * s);
-    d -= step;
-    if (std::abs(step) <= 1e-15 * delta_m) break;
-  }
-  return d;
-}
-
-/// out(c, i) = sum_n x(n, c) w(n, i) for the four columns c of x (n x 4: q0, v0, q1, v1) and every column i of
-/// w (n x ns): the rail at every seat. Two seats per pass over x, eight 4-wide accumulators (one per seat and
+/// out(c, i) = sum_n x_c(n) w(n, i) for the four vectors x_c (q0, v0, q1, v1, each of length n, wherever the
+/// layout puts them) and every column i of w (n x ns): the rail at every seat. Two seats per pass over x, eight 4-wide accumulators (one per seat and
 /// column), so each loaded packet of the seat modes and of the state serves several independent sums; Eigen's
 /// own GEMM would repack w on every call and its matrix-vector product reads x once per seat.
-void seat_products(const double* x, int n, const Eigen::MatrixXd& w, Eigen::MatrixXd& out) {
+void seat_products(const double* const (&xc)[4], int n, const Eigen::MatrixXd& w, Eigen::MatrixXd& out) {
   using Eigen::Array4d;
   using Eigen::Map;
   const int ns = static_cast<int>(w.cols());
   const int n4 = n / 4 * 4;
-  const double* xc[4] = {x, x + n, x + 2 * n, x + 3 * n};
   int i = 0;
   for (; i + 1 < ns; i += 2) {
     const double* wa = w.col(i).data();
@@ -64,7 +46,8 @@ void seat_products(const double* x, int n, const Eigen::MatrixXd& w, Eigen::Matr
       out(c, i + 1) = sb;
     }
   }
-  if (i < ns) out.col(i).noalias() = Map<const Eigen::MatrixXd>(x, n, 4).transpose() * w.col(i);
+  if (i < ns)
+    for (int c = 0; c < 4; ++c) out(c, i) = Map<const Eigen::VectorXd>(xc[c], n).dot(w.col(i));
 }
 
 }  // namespace
@@ -125,9 +108,11 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
   Workspace& w = ws_;
 
   // Rails: q' = v; the modal forces are gathered below, v' = f - 2 zeta omega v - omega^2 q at the end.
-  // The rail blocks q0, v0, q1, v1 are adjacent (an n x 4 matrix X): u and u' of both rails at seat i are
-  // X^T w(x_i), one pass over the contiguous columns of seat_modes (seat_products).
-  seat_products(x.data() + L.rail_q(0), nr, rail.seat_modes, w.seat_uv);
+  // u and u' of both rails at seat i are q_r . w(x_i) and v_r . w(x_i): one pass over the contiguous columns of
+  // seat_modes for all four (seat_products).
+  const double* const rail_blocks[4] = {x.data() + L.rail_q(0), x.data() + L.rail_v(0), x.data() + L.rail_q(1),
+                                        x.data() + L.rail_v(1)};
+  seat_products(rail_blocks, nr, rail.seat_modes, w.seat_uv);
   for (int r = 0; r < 2; ++r) {
     dxdt.segment(L.rail_q(r), nr) = x.segment(L.rail_v(r), nr);
     w.seat_u[r] = w.seat_uv.row(2 * r).transpose();
@@ -152,26 +137,15 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
     Map<MatrixXd>(w.bed_zdot.data() + run.bed_offset, nb, run.count).noalias() = type.bed * v;
   }
 
-  // Pads (SPEC §3 "Railpad": chi = u_rail - u_seat). The spring part S goes in series with the rail's residual
-  // flexibility (k_eff = k / (1 + k r0)); the damper acts on chi_dot (Kelvin element, energy-consistent).
+  // Pads (SPEC §3 "Railpad": chi = u_rail - u_seat): the spring part S in series with the rail's residual
+  // flexibility (contact::Railpad::series_spring); the damper acts on chi_dot (Kelvin element, energy-consistent).
   for (int i = 0; i < ns; ++i) {
     const contact::Railpad& pad = m_.sleepers[i].pad;
     for (int r = 0; r < 2; ++r) {
       const int j = 2 * i + r;
       const double chi = w.seat_u[r][i] - w.sleeper_seat_u[j];
       const double chi_dot = w.seat_v[r][i] - w.sleeper_seat_v[j];
-      double spring;
-      if (pad.curve == nullptr) {
-        spring = pad.stiffness / (1.0 + pad.stiffness * r_res) * chi;
-      } else {
-        // Nonlinear pad in series with r0: S solves S = F_curve(chi - r0 S) (a few Newton steps).
-        spring = pad.force(chi, 0.0);
-        for (int it = 0; it < 8 && r_res > 0.0; ++it) {
-          const double e = chi - r_res * spring;
-          const double g = spring - pad.force(e, 0.0);
-          spring -= g / (1.0 + r_res * pad.tangent_stiffness(e));
-        }
-      }
+      const double spring = pad.series_spring(chi, r_res);
       w.pad_spring[j] = spring;
       w.pad_force[j] = spring + pad.damping * chi_dot;
     }
@@ -197,9 +171,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
       // their cross flexibility r(d), its slope, and the pads' series stiffness (the same for both rails)
       for (int i = i0; i < i1; ++i) {
         w.near_r[i - i0] = rail.cross_flexibility(m_.sleeper_x[i] - xw, &w.near_dr[i - i0]);
-        const contact::Railpad& pad = m_.sleepers[i].pad;
-        const double ke = pad.curve ? pad.tangent_stiffness(0.0) : pad.stiffness;
-        w.near_k[i - i0] = ke / (1.0 + ke * r_res);
+        w.near_k[i - i0] = m_.sleepers[i].pad.series_tangent(0.0, r_res);
       }
       for (int r = 0; r < 2; ++r) {
         const auto qr = x.segment(L.rail_q(r), nr);
@@ -225,16 +197,8 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
           delta_c += w.near_r[i - i0] * w.pad_spring[2 * i + r];
           r_eff -= w.near_k[i - i0] * w.near_r[i - i0] * w.near_r[i - i0];
         }
-        double delta, force;
-        const contact::WheelRailContact& law = m_.contact[static_cast<std::size_t>(k)];
-        if (law.model == contact::ContactModel::kHertz) {
-          delta = series_hertz_compression(delta_c, law.hertz.constant, r_eff);
-          force = law.hertz.force(delta);
-        } else {
-          const double kc = law.linear.stiffness;
-          force = kc * delta_c / (1.0 + kc * r_eff);
-          delta = force / kc;
-        }
+        const contact::SeriesContact sc = m_.contact[static_cast<std::size_t>(k)].series(delta_c, r_eff);
+        const double delta = sc.delta, force = sc.force;
         double u_res = r_res * force;
         double kernel_power = 0.0;  // V dE/dx_w through the position-dependent cross terms: -V Σ r'(d) F S
         for (int i = i0; i < i1; ++i) {
@@ -329,21 +293,14 @@ double mechanical_energy(const Model& m, const Workspace& ws, const State& x) {
     e += 0.5 * v.squaredNorm() + 0.5 * q.dot(type.coeff.omega2.cwiseProduct(q));
     for (int r = 0; r < 2; ++r) {
       // Linear pads and the residual springs form a linear network driven by the modal compressions chi_m and
-      // delta_m: its energy is (1/2) Σ force x imposed displacement (Clapeyron): here the pad share S chi_m / 2.
+      // delta_m: its energy is (1/2) Σ force x imposed displacement (Clapeyron): the pad share S chi_m / 2.
       const double chi = ws.seat_u[r][i] - type.seat.row(r).dot(q);
-      e += 0.5 * ws.pad_spring[2 * i + r] * chi;
+      e += contact::Railpad::stored_energy(ws.pad_spring[2 * i + r], chi);
     }
     for (std::size_t b = 0; b < site.bed.size(); ++b, ++bed_index) {
-      const contact::SupportPoint& p = site.bed[b];
       const double z_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
-      if (p.has_usp) {
-        const double z_n =
-            site.node[b] >= 0 ? x[L.nodes() + site.node[b]] : contact::static_node(p, z_s);
-        e += 0.5 * p.k_usp * (z_s - z_n) * (z_s - z_n) +
-             0.5 * p.k_ballast * (z_n - p.gap) * (z_n - p.gap);
-      } else {
-        e += 0.5 * p.k_ballast * (z_s - p.gap) * (z_s - p.gap);
-      }
+      const double z_n = site.node[b] >= 0 ? x[L.nodes() + site.node[b]] : z_s;
+      e += contact::stored_energy(site.bed[b], z_s, z_n);
     }
   }
   if (m.num_wheelsets() > 0) {
@@ -352,11 +309,10 @@ double mechanical_energy(const Model& m, const Workspace& ws, const State& x) {
     const Eigen::VectorXd v = x.segment(L.vehicle_v(), L.n_vehicle());
     e += veh.kinetic_energy(v) + veh.potential_energy(q);
     for (int j = 0; j < 2 * m.num_wheelsets(); ++j) {
+      // the contact's own energy plus the residual springs' share of the network (approximate with cross terms)
       const double f = ws.contact_force[j];
-      if (m.contact[static_cast<std::size_t>(j / 2)].model == contact::ContactModel::kLinear)
-        e += 0.5 * f * ws.delta_m[j];  // the wheel's share of the linear network (Clapeyron)
-      else  // Hertz: ∫ C δ^{3/2} dδ = (2/5) F δ, plus the residual springs' share (approximate with cross terms)
-        e += 0.4 * f * std::max(ws.delta[j], 0.0) + 0.5 * f * (ws.delta_m[j] - ws.delta[j]);
+      e += m.contact[static_cast<std::size_t>(j / 2)].stored_energy(f, ws.delta[j]) +
+           0.5 * f * (ws.delta_m[j] - ws.delta[j]);
     }
   }
   return e;
@@ -377,21 +333,15 @@ double dissipated_power(const Model& m, const Workspace& ws, const State& x) {
     p += v.dot(type.coeff.c.cwiseProduct(v));
     for (int r = 0; r < 2; ++r) {
       const double chi_dot = ws.seat_v[r][i] - type.seat.row(r).dot(v);
-      p += site.pad.damping * chi_dot * chi_dot;
+      p += site.pad.dissipated_power(chi_dot);
     }
     const auto q = x.segment(L.sleeper_q() + site.q_offset, type.size());
     for (std::size_t b = 0; b < site.bed.size(); ++b) {
       const contact::SupportPoint& sp = site.bed[b];
+      const double z_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
       const double zd_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(v);
-      if (sp.node_is_state()) {
-        const double z_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
-        const double z_n = x[L.nodes() + site.node[b]];
-        const contact::SupportResponse resp = contact::evaluate(sp, z_s, zd_s, z_n);
-        p += sp.c_usp * (zd_s - resp.node_rate) * (zd_s - resp.node_rate) +
-             sp.c_ballast * resp.node_rate * resp.node_rate;
-      } else if (!sp.has_usp) {
-        p += sp.c_ballast * zd_s * zd_s;
-      }
+      const double z_n = site.node[b] >= 0 ? x[L.nodes() + site.node[b]] : z_s;
+      p += contact::dissipated_power(sp, z_s, zd_s, z_n);
     }
   }
   if (m.num_wheelsets() > 0) {

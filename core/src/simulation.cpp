@@ -257,23 +257,20 @@ constexpr double kVelocityScaleOmega = 2.0 * M_PI * 100.0;
 /// largest magnitude in the static state (the largest of all blocks when that is 0, e.g. with gravity off; 1
 /// when every block is 0); a velocity block's is its displacement block's times kVelocityScaleOmega.
 Eigen::VectorXd block_scales(const StateLayout& layout, const State& x_static) {
-  const std::vector<Block> blocks = layout.blocks();
-  auto is_velocity = [](const std::string& name) {
-    return name.size() > 2 && name.compare(name.size() - 2, 2, ".v") == 0;
-  };
-  std::map<std::string, double> magnitude;  // of each displacement-like block, by name
+  const std::vector<Block>& blocks = layout.blocks();
+  std::vector<double> magnitude(blocks.size(), 0.0);  // of each displacement and first-order block
   double fallback = 0.0;
-  for (const Block& b : blocks)
-    if (!is_velocity(b.name) && b.size > 0) {
-      magnitude[b.name] = x_static.segment(b.offset, b.size).cwiseAbs().maxCoeff();
-      fallback = std::max(fallback, magnitude[b.name]);
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    if (blocks[i].kind != BlockKind::kVelocity && blocks[i].size > 0) {
+      magnitude[i] = x_static.segment(blocks[i].offset, blocks[i].size).cwiseAbs().maxCoeff();
+      fallback = std::max(fallback, magnitude[i]);
     }
   if (!(fallback > 0.0)) fallback = 1.0;
   Eigen::VectorXd s(layout.size());
   for (const Block& b : blocks) {
     if (b.size == 0) continue;
-    const bool velocity = is_velocity(b.name);
-    const double mag = magnitude[velocity ? b.name.substr(0, b.name.size() - 2) + ".q" : b.name];
+    const bool velocity = b.kind == BlockKind::kVelocity;
+    const double mag = magnitude[static_cast<std::size_t>(velocity ? b.partner : &b - blocks.data())];
     const double q_scale = mag > 0.0 ? mag : fallback;
     s.segment(b.offset, b.size).setConstant(velocity ? q_scale * kVelocityScaleOmega : q_scale);
   }

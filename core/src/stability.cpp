@@ -29,25 +29,18 @@ StabilityEstimate estimate_stability(const Model& m, double h) {
   }
   for (const SleeperSite& s : m.sleepers) {
     for (const contact::SupportPoint& p : s.bed)
-      if (p.node_is_state()) consider((p.k_usp + p.k_ballast) / (p.c_usp + p.c_ballast), "USP interface node");
+      if (p.node_is_state()) consider(contact::node_rate_constant(p), "USP interface node");
     const SleeperType& t = m.sleeper_types[s.type];
-    // pad on the sleeper's rail seat: modal stiffness k w^2 summed over the sleeper's modes ~ k * sum w_seat^2;
-    // a force curve counts with its steepest segment (the largest tangent stiffness it can reach).
-    double kseat = s.pad.stiffness > 0 ? s.pad.stiffness : 0.0;
-    if (s.pad.curve) {
-      const std::vector<double>& xs = s.pad.curve->x();
-      for (std::size_t i = 0; i + 1 < xs.size(); ++i) kseat = std::max(kseat, s.pad.curve->slope(xs[i]));
-    }
-    consider(std::sqrt(kseat * t.seat.row(0).squaredNorm()), "railpad on the sleeper");
+    // pad on the sleeper's rail seat: modal stiffness k w^2 summed over the sleeper's modes ~ k * sum w_seat^2,
+    // with the pad's steepest tangent
+    consider(std::sqrt(s.pad.steepest_stiffness() * t.seat.row(0).squaredNorm()), "railpad on the sleeper");
   }
   if (m.vehicle && m.num_wheelsets() > 0) {
     const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
     for (int k = 0; k < m.num_wheelsets(); ++k) {
       const double f = std::max(loads[2 * k], 1.0);
       const contact::WheelRailContact& law = m.contact[static_cast<std::size_t>(k)];
-      const double kc = law.model == contact::ContactModel::kHertz
-                            ? 1.5 * std::cbrt(law.hertz.constant * law.hertz.constant * f)
-                            : law.linear.stiffness;
+      const double kc = law.stiffness_at_load(f);
       const double k_series = kc / (1.0 + kc * m.rail.residual_flexibility);
       const double mw = m.vehicle->mass()[m.vehicle->body_dofs(m.vehicle->wheelset_body(k)).bounce];
       consider(std::sqrt(k_series / (0.5 * mw)), "wheel on the contact spring");

@@ -11,7 +11,8 @@ namespace trackdyn::core {
 
 namespace {
 
-/// The unknowns are the displacement-like parts of the state: rail and sleeper q, support nodes, vehicle q.
+/// The unknowns are the displacement and first-order blocks of the layout (BlockKind); each one's equation is
+/// the rate of its velocity partner, or its own rate.
 struct Unknowns {
   std::vector<int> state_index;  ///< state index of each unknown
   std::vector<int> rate_index;   ///< index in dxdt of the matching equation (acceleration or node rate)
@@ -19,31 +20,40 @@ struct Unknowns {
   Eigen::VectorXd typical;       ///< size of the unknown for a 1 mm displacement (finite-difference step)
 };
 
+/// Per state entry: the factor that turns its equation's residual into a force [N] (modal: sqrt(modal mass);
+/// vehicle: the coordinate's mass; interface node: its damping c_u + c_b, the node's rate times it is a force).
+Eigen::VectorXd residual_scales(const Model& m) {
+  const StateLayout& L = m.layout;
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(L.size());
+  const double rail_mass = m.rail.mass > 0 ? m.rail.mass : 1.0;
+  for (int r = 0; r < 2; ++r) s.segment(L.rail_q(r), L.n_rail()).setConstant(std::sqrt(rail_mass));
+  for (const SleeperSite& site : m.sleepers) {
+    const SleeperType& t = m.sleeper_types[site.type];
+    s.segment(L.sleeper_q() + site.q_offset, t.size()).setConstant(std::sqrt(t.mass));
+    for (std::size_t b = 0; b < site.bed.size(); ++b)
+      if (site.node[b] >= 0) s[L.nodes() + site.node[b]] = site.bed[b].c_usp + site.bed[b].c_ballast;
+  }
+  if (m.num_wheelsets() > 0) s.segment(L.vehicle_q(), L.n_vehicle()) = m.vehicle->mass();
+  return s;
+}
+
 Unknowns unknowns(const Model& m) {
   const StateLayout& L = m.layout;
+  const Eigen::VectorXd weight = residual_scales(m);
   Unknowns u;
   std::vector<double> scale, typical;
-  auto add = [&](int q, int rate, double s, double typ) {
-    u.state_index.push_back(q);
-    u.rate_index.push_back(rate);
-    scale.push_back(s);
-    typical.push_back(typ);
-  };
-  const double rail_mass = m.rail.mass > 0 ? m.rail.mass : 1.0;
-  for (int r = 0; r < 2; ++r)
-    for (int n = 0; n < L.n_rail(); ++n) add(L.rail_q(r) + n, L.rail_v(r) + n, std::sqrt(rail_mass), 1e-3 * std::sqrt(rail_mass));
-  for (const SleeperSite& s : m.sleepers) {
-    const SleeperType& t = m.sleeper_types[s.type];
-    for (int n = 0; n < t.size(); ++n)
-      add(L.sleeper_q() + s.q_offset + n, L.sleeper_v() + s.q_offset + n, std::sqrt(t.mass),
-          1e-3 * std::sqrt(t.mass));
-    for (std::size_t b = 0; b < s.bed.size(); ++b)
-      if (s.node[b] >= 0)
-        add(L.nodes() + s.node[b], L.nodes() + s.node[b], s.bed[b].c_usp + s.bed[b].c_ballast, 1e-3);
+  for (const Block& b : L.blocks()) {
+    if (b.kind == BlockKind::kVelocity) continue;
+    const int rate = b.kind == BlockKind::kDisplacement ? L.blocks()[static_cast<std::size_t>(b.partner)].offset
+                                                        : b.offset;
+    for (int i = 0; i < b.size; ++i) {
+      u.state_index.push_back(b.offset + i);
+      u.rate_index.push_back(rate + i);
+      scale.push_back(weight[b.offset + i]);
+      // a modal coordinate of a 1 mm displacement is 1e-3 sqrt(modal mass); others are in metres (or radians)
+      typical.push_back(b.modal ? 1e-3 * weight[b.offset + i] : 1e-3);
+    }
   }
-  if (m.num_wheelsets() > 0)
-    for (int i = 0; i < L.n_vehicle(); ++i)
-      add(L.vehicle_q() + i, L.vehicle_v() + i, m.vehicle->mass()[i], 1e-3);
   u.scale = Eigen::Map<Eigen::VectorXd>(scale.data(), static_cast<Eigen::Index>(scale.size()));
   u.typical = Eigen::Map<Eigen::VectorXd>(typical.data(), static_cast<Eigen::Index>(typical.size()));
   return u;
@@ -68,10 +78,8 @@ StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, co
   const Unknowns u = unknowns(m);
   const int n = static_cast<int>(u.state_index.size());
   const Rhs rhs(m, ws);
-  // velocities zero
-  for (int r = 0; r < 2; ++r) x.segment(L.rail_v(r), L.n_rail()).setZero();
-  x.segment(L.sleeper_v(), L.n_sleeper()).setZero();
-  x.segment(L.vehicle_v(), L.n_vehicle()).setZero();
+  for (const Block& b : L.blocks())  // at rest
+    if (b.kind == BlockKind::kVelocity) x.segment(b.offset, b.size).setZero();
 
   State dxdt(L.size());
   Eigen::VectorXd res(n), res_trial(n), dq(n);
@@ -165,11 +173,7 @@ StaticResult solve_static(const Model& m, Workspace& ws, State& x, double t, con
       const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
       const double f = std::max(loads.mean(), 1.0);
       Model linear = m;
-      for (contact::WheelRailContact& law : linear.contact) {
-        if (law.model != contact::ContactModel::kHertz) continue;
-        law.model = contact::ContactModel::kLinear;
-        law.linear.stiffness = std::cbrt(law.hertz.constant * law.hertz.constant * f);
-      }
+      for (contact::WheelRailContact& law : linear.contact) law = law.secant_at_load(f);
       Workspace wl(linear);
       State trial = x;
       try {

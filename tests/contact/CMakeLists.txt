@@ -2,6 +2,7 @@ trackdyn_add_test(test_contact
   SOURCES
     test_allocation.cpp
     test_csv_table.cpp
+    test_element_laws.cpp
     test_elliptic.cpp
     test_force_curve.cpp
     test_hertz.cpp

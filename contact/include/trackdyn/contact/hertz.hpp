@@ -1,6 +1,7 @@
 #pragma once
 // Wheel–rail normal contact laws (SPEC §3 "Wheel–rail contact"). δ = compression of the contact
 // [m], positive when the bodies overlap; forces positive in compression.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -73,7 +74,16 @@ struct LinearContact {
 
 enum class ContactModel { kHertz, kLinear };
 
-/// The contact law of one wheel, selected by `model` (SPEC `contact.model`).
+/// The force and compression of a contact in series with a flexibility r [m/N] (the rail's residual flexibility
+/// under the wheel, core/residual_flexibility.hpp): δ + r F(δ) = δ_c, δ_c the compression computed without it.
+struct SeriesContact {
+  double force = 0.0;  ///< F [N]
+  double delta = 0.0;  ///< δ [m], the contact's own compression
+};
+
+/// The contact law of one wheel, selected by `model` (SPEC `contact.model`). This type is the one place the
+/// wheel–rail law is written: the right-hand side, the static solver, the stability estimate and the energy balance
+/// call it.
 struct WheelRailContact {
   ContactModel model = ContactModel::kHertz;
   HertzContact hertz;    ///< used when model == kHertz
@@ -88,6 +98,23 @@ struct WheelRailContact {
   double compression(double force_value) const {  ///< δ [m] giving F (static initial guesses)
     return model == ContactModel::kHertz ? hertz.compression(force_value)
                                          : linear.compression(force_value);
+  }
+  /// F and δ at compression δ_c [m] with a flexibility r >= 0 [m/N] in series. Hertz: δ solves
+  /// δ + r C δ^{3/2} = δ_c (increasing and convex in δ, so Newton from δ_c converges monotonically from above);
+  /// linear: F = k δ_c / (1 + k r).
+  SeriesContact series(double delta_c, double r) const;
+  /// The tangent stiffness [N/m] at a wheel load F [N] > 0: Hertz 1.5 C^{2/3} F^{1/3}, linear k (stability).
+  double stiffness_at_load(double load) const {
+    return model == ContactModel::kHertz ? 1.5 * std::cbrt(hertz.constant * hertz.constant * load)
+                                         : linear.stiffness;
+  }
+  /// The same contact with the Hertz law replaced by its secant at load F [N]: k = C^{2/3} F^{1/3} (at
+  /// δ = (F/C)^{2/3} both give F). The static solver's cold start uses it (the Hertz tangent is 0 at δ = 0).
+  WheelRailContact secant_at_load(double load) const;
+  /// Strain energy [J] of the contact at force F and compression δ: Hertz ∫ C δ^{3/2} dδ = (2/5) F δ⁺, linear
+  /// F δ / 2.
+  double stored_energy(double force_value, double delta) const {
+    return model == ContactModel::kHertz ? 0.4 * force_value * std::max(delta, 0.0) : 0.5 * force_value * delta;
   }
   std::vector<std::string> validate() const;
 };

@@ -5,10 +5,17 @@
 //   USP:     F_u = k_u (z_s − z_n) + c_u (ż_s − ż_n)
 //   ballast: F_b = k_b (z_n − g) + c_b ż_n
 // The node is massless, so F_u = F_b while closed; open, F_b = 0 = F_u.
+// This file is the one place that law is written: the right-hand side, the static solver, the stability
+// estimate, the receptance and the energy balance all call it.
+#include <complex>
 #include <string>
 #include <vector>
 
 namespace trackdyn::contact {
+
+/// The rule that makes the open node's equation regular: a USP on damped ballast needs c_u > 0 (open, the node
+/// follows ż_n = ż_s + (k_u/c_u)(z_s − z_n)). Used by SupportPoint::validate and the case reader.
+inline bool usp_damping_missing(double c_usp, double c_ballast) { return c_usp <= 0.0 && c_ballast > 0.0; }
 
 struct SupportPoint {
   double k_usp = 0.0;        ///< k_u [N/m], > 0 when has_usp (ignored otherwise)
@@ -49,6 +56,27 @@ SupportResponse evaluate(const SupportPoint& p, double z_s, double zdot_s, doubl
 /// always when bilateral()), else 0, with k_eq = k_b, or k_u k_b/(k_u + k_b) with USP. `tangent`
 /// (may be null) receives dF/dz_s [N/m]; at z_s == g exactly the open branch (0) is used.
 double static_force(const SupportPoint& p, double z_s, double* tangent);
+
+/// Complex stiffness of a closed stack at circular frequency ω [rad/s] (the linearisation about a closed
+/// state): the ballast K_b = k_b + iω c_b, or with a USP the series K_u K_b / (K_u + K_b), K_u = k_u + iω c_u (the
+/// node's equation (c_u + c_b) ż_n = k_u (z_s − z_n) + c_u ż_s − k_b z_n at e^{iωt} gives
+/// z_n = K_u z_s / (K_u + K_b)).
+std::complex<double> complex_stiffness(const SupportPoint& p, double omega);
+
+/// The largest rate [1/s] of the interface node's own equation, (k_u + k_b) / (c_u + c_b), for a node state
+/// (stability: the node is a first-order state with this eigenvalue when the sleeper is held); 0 otherwise.
+double node_rate_constant(const SupportPoint& p);
+
+/// Strain energy [J] of the stack at sleeper displacement z_s [m] and node z_n [m] (used when
+/// node_is_state(); otherwise the node is where static_node puts it): k_u (z_s − z_n)²/2 + k_b (z_n − g)²/2, or
+/// k_b (z_s − g)²/2 without USP. The springs are counted whether or not the ballast is closed: valid while the
+/// contact state does not change (the energy balance of a linear, closed track).
+double stored_energy(const SupportPoint& p, double z_s, double z_n);
+
+/// Power dissipated [W] by the dampers at sleeper velocity ż_s, node position z_n and z_s (node states): the
+/// USP c_u (ż_s − ż_n)² and the ballast c_b ż_n², with ż_n from evaluate(); without USP c_b ż_s². An algebraic node
+/// (undamped stack) dissipates nothing.
+double dissipated_power(const SupportPoint& p, double z_s, double zdot_s, double z_n);
 
 /// The node position [m] in static equilibrium: g + k_u (z_s − g)/(k_u + k_b) when closed,
 /// z_s when open (or without USP, where there is no node).
