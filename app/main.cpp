@@ -122,7 +122,7 @@ int cmd_check(const Args& a) {
   const Case c = read_case(a.case_path, a.sets);
   const BuiltModel b = build_model(c);
   const Model& m = b.model;
-  const StabilityEstimate est = estimate_stability(m, c.simulation.time_step);
+  const StabilityEstimate est = estimate_stability(m, b.scenario, c.simulation.time_step);
   std::cout << std::setprecision(6);
   std::cout << "Case: " << (c.title.empty() ? a.case_path : c.title) << "\n";
   std::cout << "Rail: " << c.rail.profile << ", L = " << b.info.rail_length << " m, " << m.rail.size()
@@ -134,7 +134,7 @@ int cmd_check(const Args& a) {
   for (const Section& s : c.sections) {
     const double x_mid = b.info.sleeper_x[static_cast<std::size_t>(first_sleeper + s.sleepers / 2)];
     first_sleeper += s.sleepers;
-    const double k_static = 1.0 / std::abs(PointReceptance(m, x_mid)(0.1));
+    const double k_static = 1.0 / std::abs(PointReceptance(m, b.scenario, x_mid)(0.1));
     std::cout << "  " << s.name << ": " << s.sleepers << " sleepers at " << s.spacing << " m; pad "
               << s.pad.stiffness.value_or(0) / 1e6 << " kN/mm, " << s.pad.damping / 1e3
               << " kNs/m per rail seat; ballast " << s.ballast.stiffness / 1e6 << " kN/mm per sleeper ("
@@ -205,7 +205,7 @@ int cmd_check(const Args& a) {
   if (c.simulation.analysis == Analysis::dynamic) {
     // Run-time estimate: right-hand-side calls timed here (an rk4 step is 4 calls plus vector operations, ~5 %).
     Workspace ws(m);
-    const Rhs rhs(m, ws);
+    const Rhs rhs(m, b.scenario, ws);
     const State x = State::Zero(m.layout.size());
     State dxdt(m.layout.size());
     constexpr int kCalls = 50;
@@ -223,7 +223,7 @@ int cmd_check(const Args& a) {
   }
   // The same rule as `run`: a step that run would refuse is an input error here too (after the report above).
   std::cout.flush();
-  require_stable_step(c, m);
+  require_stable_step(c, m, b.scenario);
   return 0;
 }
 

@@ -124,7 +124,7 @@ int cmd_receptance(int argc, char** argv) {
   const core::BuiltModel b = core::build_model(c);
 
   const auto t0 = std::chrono::steady_clock::now();
-  const core::PointReceptance h(b.model, x, rail);
+  const core::PointReceptance h(b.model, b.scenario, x, rail);
   const std::vector<std::complex<double>> hv = h.sweep(f);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -40,7 +40,7 @@ const Prepared& prepared(int which) {
     const core::Model& m = p->built.model;
     p->ws = std::make_unique<core::Workspace>(m);
     p->x0 = core::State::Zero(m.layout.size());
-    core::solve_static(m, *p->ws, p->x0, 0.0);
+    core::solve_static(m, p->built.scenario, *p->ws, p->x0, 0.0);
     p->h = c.simulation.time_step;
     it = cache.emplace(which, std::move(p)).first;
   }
@@ -49,7 +49,7 @@ const Prepared& prepared(int which) {
 
 void BM_rhs(benchmark::State& state) {
   const Prepared& p = prepared(static_cast<int>(state.range(0)));
-  const core::Rhs rhs(p.built.model, *p.ws);
+  const core::Rhs rhs(p.built.model, p.built.scenario, *p.ws);
   core::State dxdt(p.x0.size());
   for (auto _ : state) {
     rhs(p.x0, dxdt, 0.0);
@@ -67,7 +67,7 @@ void BM_rk4_step(benchmark::State& state) {
   // well inside the rails however many iterations the library chooses (the restart costs one copy).
   constexpr long kRestart = 2000;
   const Prepared& p = prepared(static_cast<int>(state.range(0)));
-  const core::Rhs rhs(p.built.model, *p.ws);
+  const core::Rhs rhs(p.built.model, p.built.scenario, *p.ws);
   auto system = [&rhs](const core::State& s, core::State& d, double t) { rhs(s, d, t); };
   Stepper stepper;
   core::State x = p.x0, dxdt(p.x0.size());

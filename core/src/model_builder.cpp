@@ -608,8 +608,8 @@ BuiltModel build_model(const Case& c) {
       }
     }
   }
-  m.gravity = c.simulation.gravity;
-  m.speed = c.simulation.analysis == Analysis::dynamic ? c.simulation.speed : 0.0;
+  out.scenario.gravity = c.simulation.gravity;
+  out.scenario.speed = c.simulation.analysis == Analysis::dynamic ? c.simulation.speed : 0.0;
 
   // Start and end (SPEC §2: every wheelset at least end_clearance from both rail ends).
   const int nw = m.vehicle->num_wheelsets();
@@ -629,7 +629,7 @@ BuiltModel build_model(const Case& c) {
   if (info.end < info.start)
     problem("simulation.end", "the run ends (" + six_digits(info.end) + " m) before it starts (" +
                                   six_digits(info.start) + " m): the rails are too short for the vehicle");
-  m.x_start = info.start;
+  out.scenario.x_start = info.start;
   info.window_start = c.summary.window_start.value_or(info.start + 3.0);
   info.window_end = c.summary.window_end.value_or(info.end);
   for (int k = 0; k < nw; ++k) {  // wheelset k runs over [start, end] + its (<= 0) offset
@@ -706,14 +706,14 @@ BuiltModel build_model(const Case& c) {
   };
   bool any_hanging = false, weightless_touch = false;
   for (int i = 0; i < ns; ++i) any_hanging = any_hanging || hanging[i];
-  if (any_hanging && m.gravity) {
+  if (any_hanging && out.scenario.gravity) {
     Model track = track_alone(m);
     for (int i = 0; i < ns; ++i)
       if (hanging[i])
         for (auto& p : track.sleepers[i].bed) p.gap = 1.0;  // far away: open
     Workspace ws(track);
     State x = State::Zero(track.layout.size());
-    solve_static(track, ws, x, 0.0);
+    solve_static(track, out.scenario, ws, x, 0.0);
     for (int i = 0; i < ns; ++i) {
       if (!hanging[i]) continue;
       SleeperSite& site = m.sleepers[i];
@@ -731,7 +731,7 @@ BuiltModel build_model(const Case& c) {
     const Model track = track_alone(m);
     Workspace ws(track);
     State x = State::Zero(track.layout.size());
-    solve_static(track, ws, x, 0.0);
+    solve_static(track, out.scenario, ws, x, 0.0);
     for (int i = 0; i < ns; ++i) {
       if (!hanging[i] || reference[i] != GapReference::weightless) continue;
       const SleeperSite& site = m.sleepers[i];
@@ -747,7 +747,7 @@ BuiltModel build_model(const Case& c) {
     for (const auto& p : site.bed) mean += p.gap;
     mean /= static_cast<double>(site.bed.size());
     info.gap_weightless[i] = mean;
-    if (reference[i] == GapReference::self_weight || !m.gravity) info.gap_self_weight[i] = clearance[i];
+    if (reference[i] == GapReference::self_weight || !out.scenario.gravity) info.gap_self_weight[i] = clearance[i];
   }
   return out;
 }

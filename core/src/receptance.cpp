@@ -31,7 +31,7 @@ Complex bed_stiffness(const contact::SupportPoint& p, double omega) {
 
 }  // namespace
 
-std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
+std::vector<std::vector<bool>> self_weight_contact(const Model& m, const Scenario& scenario, bool* solved,
                                                    std::vector<double>* pad_tangent) {
   const int ns = m.num_sleepers();
   std::vector<std::vector<bool>> closed(static_cast<std::size_t>(ns));
@@ -45,7 +45,7 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
     for (int i = 0; i < ns; ++i)
       for (int r = 0; r < 2; ++r) (*pad_tangent)[2 * i + r] = m.sleepers[i].pad.tangent_stiffness(0.0);
   }
-  const bool solve = m.gravity && (any_gap || any_curve);
+  const bool solve = scenario.gravity && (any_gap || any_curve);
   if (solved) *solved = solve;
   if (!solve) {
     // No weight, or nothing whose state depends on it: a point touching the ballast (gap 0) is closed.
@@ -57,9 +57,9 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
   Model track = track_alone(m);
   Workspace ws(track);
   State x = State::Zero(track.layout.size());
-  solve_static(track, ws, x, 0.0);
+  solve_static(track, scenario, ws, x, 0.0);
   State dxdt(x.size());
-  Rhs(track, ws)(x, dxdt, 0.0);  // the workspace at the solution
+  Rhs(track, scenario, ws)(x, dxdt, 0.0);  // the workspace at the solution
   const StateLayout& L = track.layout;
   for (int i = 0; i < ns; ++i) {
     const SleeperSite& site = track.sleepers[i];
@@ -82,7 +82,7 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
   return closed;
 }
 
-PointReceptance::PointReceptance(const Model& m, double x, int rail, bool use_symmetry)
+PointReceptance::PointReceptance(const Model& m, const Scenario& scenario, double x, int rail, bool use_symmetry)
     : m_(m), x_(x), rail_(rail), use_symmetry_(use_symmetry) {
   const double length = m.rail.beam->length();
   if (!(x >= 0.0 && x <= length)) {
@@ -104,7 +104,7 @@ PointReceptance::PointReceptance(const Model& m, double x, int rail, bool use_sy
   for (int j = 0; j < ns; ++j) cross_[j] = m.rail.cross_flexibility(m.sleepers[j].x - x);
 
   std::vector<double> tangent;
-  const std::vector<std::vector<bool>> closed = self_weight_contact(m, &solved_static_, &tangent);
+  const std::vector<std::vector<bool>> closed = self_weight_contact(m, scenario, &solved_static_, &tangent);
   sleepers_.resize(static_cast<std::size_t>(ns));
   for (int j = 0; j < ns; ++j) {
     Sleeper& s = sleepers_[j];

@@ -132,7 +132,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
     dxdt.segment(L.rail_q(r), nr) = x.segment(L.rail_v(r), nr);
     w.seat_u[r] = w.seat_uv.row(2 * r).transpose();
     w.seat_v[r] = w.seat_uv.row(2 * r + 1).transpose();
-    if (m_.gravity) w.rail_f[r] = rail.gravity;
+    if (s_.gravity) w.rail_f[r] = rail.gravity;
     else w.rail_f[r].setZero();
   }
   dxdt.segment(L.sleeper_q(), L.n_sleeper()) = x.segment(L.sleeper_v(), L.n_sleeper());
@@ -186,7 +186,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
     const vehicle::VehicleModel& veh = *m_.vehicle;
     const double* vq = x.data() + L.vehicle_q();
     for (int k = 0; k < nw; ++k) {
-      const double xw = m_.wheelset_position(k, t);
+      const double xw = s_.wheelset_position(m_, k, t);
       w.wheel_x[k] = xw;
       rail.table->evaluate(xw, w.wheel_w.col(k).data(), w.wheel_dw.col(k).data());
       // the pads within reach: sleepers with |x_i - x_w| < kernel_range
@@ -226,7 +226,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
           r_eff -= w.near_k[i - i0] * w.near_r[i - i0] * w.near_r[i - i0];
         }
         double delta, force;
-        const contact::WheelRailContact& law = m_.contact[static_cast<std::size_t>(k)];
+        const contact::WheelRailContact& law = s_.contact(m_, k);
         if (law.model == contact::ContactModel::kHertz) {
           delta = series_hertz_compression(delta_c, law.hertz.constant, r_eff);
           force = law.hertz.force(delta);
@@ -242,7 +242,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
           w.pad_spring[2 * i + r] += ds;
           w.pad_force[2 * i + r] += ds;
           u_res -= w.near_r[i - i0] * w.pad_spring[2 * i + r];
-          kernel_power -= m_.speed * w.near_dr[i - i0] * force * w.pad_spring[2 * i + r];
+          kernel_power -= s_.speed * w.near_dr[i - i0] * force * w.pad_spring[2 * i + r];
         }
         const int j = 2 * k + r;
         w.delta[j] = delta;
@@ -251,12 +251,12 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
         w.rail_u_wheel[j] = u_m + u_res;
         w.rail_f[r].noalias() += w.wheel_w.col(k) * force;  // the wheel pushes the rail down
         // Work of the prescribed forward motion (energy balance): -F V (u' + eta').
-        w.drive_power += kernel_power - force * m_.speed * (du + deta);
+        w.drive_power += kernel_power - force * s_.speed * (du + deta);
       }
     }
     dxdt.segment(L.vehicle_q(), L.n_vehicle()) = x.segment(L.vehicle_v(), L.n_vehicle());
     veh.accelerations(vq, x.data() + L.vehicle_v(), w.contact_force.data(),
-                      dxdt.data() + L.vehicle_v(), m_.gravity);
+                      dxdt.data() + L.vehicle_v(), s_.gravity);
   }
 
   // Support stack at every bed point (contact::evaluate, SPEC §3 "Support stack").
@@ -286,7 +286,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
     const Map<const MatrixXd> q(x.data() + L.sleeper_q() + run.q_offset, n, run.count);
     const Map<const MatrixXd> v(x.data() + L.sleeper_v() + run.q_offset, n, run.count);
     Map<MatrixXd> f(w.sleeper_f.data() + run.q_offset, n, run.count);
-    if (m_.gravity) f.colwise() = type.gravity;
+    if (s_.gravity) f.colwise() = type.gravity;
     else f.setZero();
     const Map<const MatrixXd> pads(w.pad_force.data() + 2 * run.first, 2, run.count);
     const Map<const MatrixXd> beds(w.bed_force.data() + run.bed_offset, nb, run.count);
@@ -311,7 +311,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
   }
 }
 
-double mechanical_energy(const Model& m, const Workspace& ws, const State& x) {
+double mechanical_energy(const Model& m, const Scenario& s, const Workspace& ws, const State& x) {
   const StateLayout& L = m.layout;
   const int nr = m.rail.size();
   double e = 0.0;
@@ -353,7 +353,7 @@ double mechanical_energy(const Model& m, const Workspace& ws, const State& x) {
     e += veh.kinetic_energy(v) + veh.potential_energy(q);
     for (int j = 0; j < 2 * m.num_wheelsets(); ++j) {
       const double f = ws.contact_force[j];
-      if (m.contact[static_cast<std::size_t>(j / 2)].model == contact::ContactModel::kLinear)
+      if (s.contact(m, j / 2).model == contact::ContactModel::kLinear)
         e += 0.5 * f * ws.delta_m[j];  // the wheel's share of the linear network (Clapeyron)
       else  // Hertz: ∫ C δ^{3/2} dδ = (2/5) F δ, plus the residual springs' share (approximate with cross terms)
         e += 0.4 * f * std::max(ws.delta[j], 0.0) + 0.5 * f * (ws.delta_m[j] - ws.delta[j]);

@@ -43,8 +43,8 @@ std::string file_bytes(const std::string& path) {
 /// Everything stored per sample; one series per SPEC §6 dataset.
 class Recorder {
  public:
-  Recorder(H5Writer* h5, const Model& m, const ModelInfo& info, bool with_time)
-      : h5_(h5), m_(m), info_(info) {
+  Recorder(H5Writer* h5, const Model& m, const Scenario& scenario, const ModelInfo& info, bool with_time)
+      : h5_(h5), m_(m), s_(scenario), info_(info) {
     const hsize_t nw = static_cast<hsize_t>(m.num_wheelsets());
     const hsize_t ns = static_cast<hsize_t>(m.num_sleepers());
     const hsize_t nd = static_cast<hsize_t>(m.layout.n_vehicle());
@@ -81,7 +81,7 @@ class Recorder {
     const int nw = m_.num_wheelsets();
     const int ns = m_.num_sleepers();
     if (time_ >= 0) h5_->append(time_, &t);
-    const double pos = m_.wheelset_position(0, t);
+    const double pos = s_.wheelset_position(m_, 0, t);
     h5_->append(position_, &pos);
     h5_->append(vq_, x.data() + L.vehicle_q());
     h5_->append(vv_, x.data() + L.vehicle_v());
@@ -128,6 +128,7 @@ class Recorder {
  private:
   H5Writer* h5_;
   const Model& m_;
+  const Scenario& s_;
   const ModelInfo& info_;
   int time_ = -1, position_ = -1, vq_ = -1, vv_ = -1, cf_ = -1, ruw_ = -1, rmw_ = -1, seat_ = -1, pad_ = -1,
       sd_ = -1, sa_ = -1, bf_ = -1, sm_ = -1;
@@ -235,13 +236,13 @@ void write_summary(H5Writer& h5, const RunSummary& s, int nw) {
   h5.write("/summary/window", std::vector<double>{s.window_start, s.window_end}, "m");
 }
 
-void check_finite(const Model& m, const State& x, double t) {
+void check_finite(const Model& m, const Scenario& s, const State& x, double t) {
   if (x.allFinite()) return;
   for (Eigen::Index i = 0; i < x.size(); ++i)
     if (!std::isfinite(x[i])) {
       const std::string block = m.layout.block_of(static_cast<int>(i));
       throw NumericalError("the state turned non-finite at t = " + std::to_string(t) + " s (x = " +
-                               std::to_string(m.wheelset_position(0, t)) + " m of wheelset 1) in block " +
+                               std::to_string(s.wheelset_position(m, 0, t)) + " m of wheelset 1) in block " +
                                block,
                            t, block, x[i]);
     }
@@ -291,9 +292,9 @@ struct AdaptiveResult {
 /// sample(k, t_k, x) gets each sample with ws and dxdt at (x, t_k); accept(dt) follows every accepted step with ws
 /// at its end. Both use the scaled state of block_scales(); the step never exceeds one sample interval.
 template <class Sample, class Accept, class Stop>
-AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Rhs& rhs, const State& x_static, State& x,
-                                  State& dxdt, long nsamples, double duration, Sample&& sample, Accept&& accept,
-                                  Stop&& stopped) {
+AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Scenario& s, const Rhs& rhs,
+                                  const State& x_static, State& x, State& dxdt, long nsamples, double duration,
+                                  Sample&& sample, Accept&& accept, Stop&& stopped) {
   using Dopri5 = odeint::runge_kutta_dopri5<State, double, State, double, odeint::vector_space_algebra>;
   using Rkf78 = odeint::runge_kutta_fehlberg78<State, double, State, double, odeint::vector_space_algebra>;
   const double rate = c.simulation.output_rate;
@@ -310,7 +311,7 @@ AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Rhs& rhs,
   };
   auto evaluate = [&](const State& y, double t) {  // x, dxdt and ws at (y, t)
     x = y.cwiseProduct(scale);
-    check_finite(m, x, t);
+    check_finite(m, s, x, t);
     rhs(x, dxdt, t);
   };
   AdaptiveResult r;
@@ -422,16 +423,17 @@ void write_case_header(H5Writer& h5, const Case& c) {
 
 RunSummary run_case(const Case& c, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
-  BuiltModel built = build_model(c);
-  Model& m = built.model;
+  const BuiltModel built = build_model(c);
+  const Model& m = built.model;
   const ModelInfo& info = built.info;
+  Scenario scenario = built.scenario;  // the static analysis moves its start from one load position to the next
   const int nw = m.num_wheelsets();
   Workspace ws(m);
-  const Rhs rhs(m, ws);
+  const Rhs rhs(m, scenario, ws);
   const bool progress = options.progress && isatty(fileno(stderr));
 
   // Input the model reveals, checked before any file is written.
-  require_stable_step(c, m);
+  require_stable_step(c, m, scenario);
 
   std::unique_ptr<H5Writer> h5;
   if (!options.output.empty()) {
@@ -453,7 +455,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     h5->write("/modes/sleeper/frequency", fs, "Hz");
     h5->set_attribute("/sleeper/x", "numbering", "index i holds sleeper i+1 (files and messages are 1-based)");
   }
-  Recorder rec(h5.get(), m, info, c.simulation.analysis == Analysis::dynamic);
+  Recorder rec(h5.get(), m, scenario, info, c.simulation.analysis == Analysis::dynamic);
   {
     std::vector<std::string> names;
     for (const Probe& p : c.probes) names.push_back(p.name);
@@ -462,7 +464,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
 
   // Static state at the start (always: it gives the static forces).
   State x = State::Zero(m.layout.size());
-  solve_static(m, ws, x, 0.0);
+  solve_static(m, scenario, ws, x, 0.0);
   State dxdt(m.layout.size());
   rhs(x, dxdt, 0.0);
   const std::vector<double> static_force(ws.contact_force.data(), ws.contact_force.data() + 2 * nw);
@@ -484,8 +486,8 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
       const int npos = std::max(1, static_cast<int>(std::floor((info.end - info.start) / step + 1e-9)) + 1);
       for (int k = 0; k < npos; ++k) {
         if (options.stop && options.stop->load()) { status = "partial"; break; }
-        m.x_start = info.start + k * step;
-        solve_static(m, ws, x, 0.0);
+        scenario.x_start = info.start + k * step;
+        solve_static(m, scenario, ws, x, 0.0);
         rhs(x, dxdt, 0.0);
         rec.record(0.0, x, dxdt, ws);
         tracker.update(0.0, ws);
@@ -503,7 +505,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
       const long nsamples = static_cast<long>(std::floor(duration * rate + 1e-9));
       // One sample: t_k = k / rate from the integer k (SPEC §3); ws holds the forces at (x, t).
       auto sample = [&](long k, double t, const State& xs) {
-        check_finite(m, xs, t);
+        check_finite(m, scenario, xs, t);
         rec.record(t, xs, dxdt, ws);
         for (int j = 0; j < 2 * nw; ++j) force_history.push_back(ws.contact_force[j]);
         force_x.push_back(ws.wheel_x[0]);
@@ -530,13 +532,13 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
         }
         end_time = nsteps * h;
       } else {
-        const AdaptiveResult r = integrate_adaptive(c, m, rhs, x_static, x, dxdt, nsamples, duration, sample,
-                                                    [&](double dt) { tracker.update(dt, ws); }, stopped);
+        const AdaptiveResult r = integrate_adaptive(c, m, scenario, rhs, x_static, x, dxdt, nsamples, duration,
+                                                    sample, [&](double dt) { tracker.update(dt, ws); }, stopped);
         steps = r.steps;
         end_time = r.end_time;
         if (r.stopped) status = "partial";
       }
-      check_finite(m, x, end_time);
+      check_finite(m, scenario, x, end_time);
       // Filtered extremes (zero-phase Butterworth of the stored series, inside the window).
       if (c.summary.lowpass && !force_x.empty()) {
         RunSummary& s = tracker.summary();

@@ -11,7 +11,7 @@
 
 namespace trackdyn::core {
 
-StabilityEstimate estimate_stability(const Model& m, double h) {
+StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, double h) {
   StabilityEstimate e;
   auto consider = [&](double rho, const std::string& what) {
     if (rho > e.rho) {
@@ -41,10 +41,10 @@ StabilityEstimate estimate_stability(const Model& m, double h) {
     consider(std::sqrt(kseat * t.seat.row(0).squaredNorm()), "railpad on the sleeper");
   }
   if (m.vehicle && m.num_wheelsets() > 0) {
-    const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
+    const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, scenario.gravity);
     for (int k = 0; k < m.num_wheelsets(); ++k) {
       const double f = std::max(loads[2 * k], 1.0);
-      const contact::WheelRailContact& law = m.contact[static_cast<std::size_t>(k)];
+      const contact::WheelRailContact& law = scenario.contact(m, k);
       const double kc = law.model == contact::ContactModel::kHertz
                             ? 1.5 * std::cbrt(law.hertz.constant * law.hertz.constant * f)
                             : law.linear.stiffness;
@@ -66,9 +66,9 @@ std::string three_digits(double v) {
 }
 }  // namespace
 
-void require_stable_step(const Case& c, const Model& m) {
+void require_stable_step(const Case& c, const Model& m, const Scenario& scenario) {
   if (c.simulation.analysis != Analysis::dynamic || c.simulation.integrator != Integrator::rk4) return;
-  const StabilityEstimate est = estimate_stability(m, c.simulation.time_step);
+  const StabilityEstimate est = estimate_stability(m, scenario, c.simulation.time_step);
   if (est.h_rho <= kRk4StabilityLimit) return;
   const double h_max = kRk4StabilityLimit / est.rho;
   throw InputError({{c.path, 0, 0, "simulation.time_step",

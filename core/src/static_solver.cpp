@@ -51,23 +51,24 @@ Unknowns unknowns(const Model& m) {
 
 }  // namespace
 
-double total_weight(const Model& m) {
+double total_weight(const Model& m, const Scenario& scenario) {
   double w = 0.0;
-  if (m.gravity) {
+  if (scenario.gravity) {
     w += 2.0 * m.rail.mass * kGravity;
     for (const SleeperSite& s : m.sleepers) w += m.sleeper_types[s.type].mass * kGravity;
   }
-  if (m.vehicle) w += m.vehicle->total_vertical_load(m.gravity);
+  if (m.vehicle) w += m.vehicle->total_vertical_load(scenario.gravity);
   return std::max(w, 1.0);
 }
 
 namespace {
 
-StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, const StaticOptions& options) {
+StaticResult newton_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
+                           const StaticOptions& options) {
   const StateLayout& L = m.layout;
   const Unknowns u = unknowns(m);
   const int n = static_cast<int>(u.state_index.size());
-  const Rhs rhs(m, ws);
+  const Rhs rhs(m, scenario, ws);
   // velocities zero
   for (int r = 0; r < 2; ++r) x.segment(L.rail_v(r), L.n_rail()).setZero();
   x.segment(L.sleeper_v(), L.n_sleeper()).setZero();
@@ -88,7 +89,7 @@ StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, co
   };
 
   StaticResult result;
-  result.weight = total_weight(m);
+  result.weight = total_weight(m, scenario);
   const double tol = options.tolerance * result.weight;
   residual(x, res);
   std::vector<bool> active = closed_set();
@@ -147,40 +148,43 @@ StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, co
 
 }  // namespace
 
-StaticResult solve_static(const Model& m, Workspace& ws, State& x, double t, const StaticOptions& options) {
+StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
+                          const StaticOptions& options) {
   // A cold start (no wheel in contact) with Hertz contact: at delta = 0 the Hertz stiffness 1.5 C_H delta^0.5
   // is 0, so the Newton Jacobian sees a vehicle floating on nothing and its first steps are unreliable (it
   // failed for some USP cases). The state is first solved with a bilateral linear contact of the Hertz secant
   // stiffness at the mean static wheel load, k = C_H^(2/3) F^(1/3) (at delta = (F / C_H)^(2/3) both give F), and
-  // the Hertz solve starts from there.
+  // the Hertz solve starts from there. The linear laws replace the Hertz ones in a copy of the scenario.
   const int nw = m.num_wheelsets();
   bool any_hertz = false;
-  for (const contact::WheelRailContact& law : m.contact) any_hertz = any_hertz || law.model == contact::ContactModel::kHertz;
+  for (int k = 0; k < nw; ++k) any_hertz = any_hertz || scenario.contact(m, k).model == contact::ContactModel::kHertz;
   if (any_hertz && nw > 0) {
-    const Rhs rhs(m, ws);
+    const Rhs rhs(m, scenario, ws);
     State dxdt(x.size());
     rhs(x, dxdt, t);
     const bool cold = ws.contact_force.head(2 * nw).maxCoeff() <= 0.0;
     if (cold) {
-      const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
+      const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, scenario.gravity);
       const double f = std::max(loads.mean(), 1.0);
-      Model linear = m;
-      for (contact::WheelRailContact& law : linear.contact) {
+      Scenario linear = scenario;
+      linear.contact_override.clear();
+      for (int k = 0; k < nw; ++k) linear.contact_override.push_back(scenario.contact(m, k));
+      for (contact::WheelRailContact& law : linear.contact_override) {
         if (law.model != contact::ContactModel::kHertz) continue;
         law.model = contact::ContactModel::kLinear;
         law.linear.stiffness = std::cbrt(law.hertz.constant * law.hertz.constant * f);
       }
-      Workspace wl(linear);
+      Workspace wl(m);
       State trial = x;
       try {
-        newton_static(linear, wl, trial, t, options);
+        newton_static(m, linear, wl, trial, t, options);
         x = trial;
       } catch (const NumericalError&) {
         // keep x: the Hertz solve below starts cold and reports its own failure
       }
     }
   }
-  return newton_static(m, ws, x, t, options);
+  return newton_static(m, scenario, ws, x, t, options);
 }
 
 }  // namespace trackdyn::core

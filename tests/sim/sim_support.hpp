@@ -35,9 +35,9 @@ using Stepper = boost::numeric::odeint::runge_kutta4<core::State, double, core::
 /// Integrates x from t0 over n steps of h with rk4 (the production scheme), calling observe(x, t) after every
 /// step with the workspace holding the forces at (x, t).
 template <class Observer>
-void integrate_rk4(const core::Model& m, core::Workspace& ws, core::State& x, double t0, double h, long n,
-                   Observer&& observe) {
-  const core::Rhs rhs(m, ws);
+void integrate_rk4(const core::Model& m, const core::Scenario& scenario, core::Workspace& ws, core::State& x,
+                   double t0, double h, long n, Observer&& observe) {
+  const core::Rhs rhs(m, scenario, ws);
   auto system = [&rhs](const core::State& s, core::State& d, double t) { rhs(s, d, t); };
   Stepper stepper;
   core::State dxdt(x.size());

@@ -86,13 +86,14 @@ TEST_CASE("loss of contact: the force is exactly zero in flight", "[verification
   const double v = 1.25 * threshold_speed();
   const auto built = trackdyn::test::build(dip_case(v));
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   const double h = 10e-6;
   const long n = std::lround((kDipStart + kLength + 0.5 - 3.0) / v / h);
   long flight = 0, nonzero_in_flight = 0;
-  trackdyn::test::integrate_rk4(m, ws, x, 0.0, h, n, [&](const trackdyn::core::State&, double) {
+  trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, h, n, [&](const trackdyn::core::State&, double) {
     for (int j = 0; j < 2; ++j)
       if (ws.delta[j] <= 0.0) {
         ++flight;
@@ -113,17 +114,18 @@ TEST_CASE("loss of contact: below and above the threshold for a rounded wheel fl
     const double v = factor * vc;
     const auto built = trackdyn::test::build(dip_case(v, true));
     const trackdyn::core::Model& m = built.model;
+    const trackdyn::core::Scenario& scenario = built.scenario;
     trackdyn::core::Workspace ws(m);
     trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-    trackdyn::core::solve_static(m, ws, x, 0.0);
+    trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
     trackdyn::core::State d(x.size());
-    trackdyn::core::Rhs(m, ws)(x, d, 0.0);
+    trackdyn::core::Rhs(m, scenario, ws)(x, d, 0.0);
     const double f0 = ws.contact_force[0];
     const double h = 10e-6;
     const long n = std::lround((kDipStart + kLength + 0.5 - 3.0) / v / h);
     long flight = 0, nonzero_in_flight = 0;
     double fmin = f0;
-    trackdyn::test::integrate_rk4(m, ws, x, 0.0, h, n, [&](const trackdyn::core::State&, double) {
+    trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, h, n, [&](const trackdyn::core::State&, double) {
       fmin = std::min(fmin, ws.contact_force[0]);
       for (int j = 0; j < 2; ++j)
         if (ws.delta[j] <= 0.0) {

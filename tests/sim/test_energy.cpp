@@ -14,6 +14,7 @@ namespace {
 
 using trackdyn::core::Model;
 using trackdyn::core::Rhs;
+using trackdyn::core::Scenario;
 using trackdyn::core::State;
 using trackdyn::core::Workspace;
 
@@ -70,12 +71,12 @@ contact = { model = "linear", constant = "1e9 N/m" }
 
 /// The initial state: static equilibrium with gravity on (the whole track and bogie loaded), released with
 /// gravity off, plus a 0.5 mm upward offset of the leading wheelset; the model then runs with gravity off.
-State released_state(Model& m) {
+State released_state(const Model& m, const Scenario& scenario) {
   Workspace ws(m);
   State x = State::Zero(m.layout.size());
-  m.gravity = true;
-  trackdyn::core::solve_static(m, ws, x, 0.0);
-  m.gravity = false;
+  Scenario loaded = scenario;
+  loaded.gravity = true;
+  trackdyn::core::solve_static(m, loaded, ws, x, 0.0);
   const int bounce = m.vehicle->dof_index("wheelset1.bounce");
   REQUIRE(bounce >= 0);
   x[m.layout.vehicle_q() + bounce] -= 0.5e-3;  // z down: -0.5 mm is up
@@ -88,9 +89,9 @@ struct Balance {
 };
 
 /// Integrates [x, W_damping, W_drive] with rk4 over n steps of h.
-Balance run_balance(const Model& m, const State& x0, double h, long n) {
+Balance run_balance(const Model& m, const Scenario& scenario, const State& x0, double h, long n) {
   Workspace ws(m);
-  const Rhs rhs(m, ws);
+  const Rhs rhs(m, scenario, ws);
   const int nx = static_cast<int>(x0.size());
   State x(nx), dx(nx);
   auto system = [&](const State& y, State& dy, double t) {
@@ -104,12 +105,12 @@ Balance run_balance(const Model& m, const State& x0, double h, long n) {
   y.head(nx) = x0;
   Balance b;
   rhs(x0, dx, 0.0);
-  b.e0 = trackdyn::core::mechanical_energy(m, ws, x0);
+  b.e0 = trackdyn::core::mechanical_energy(m, scenario, ws, x0);
   trackdyn::test::Stepper stepper;
   for (long k = 0; k < n; ++k) stepper.do_step(system, y, k * h, h);
   x = y.head(nx);
   rhs(x, dx, n * h);
-  b.e1 = trackdyn::core::mechanical_energy(m, ws, x);
+  b.e1 = trackdyn::core::mechanical_energy(m, scenario, ws, x);
   b.w_damp = y[nx];
   b.w_drive = y[nx + 1];
   // Work of the constant dead loads (applied with gravity off, SPEC §2): f_load . (q(T) - q(0)).
@@ -123,14 +124,16 @@ Balance run_balance(const Model& m, const State& x0, double h, long n) {
 /// The balance error at h = 2 us must meet the target; its order is measured between h_order and h_order / 2,
 /// chosen where the O(h^4) error is well above the round-off floor (~1e-12 relative here).
 void check_balance(double speed, double duration, double h_order) {
-  auto built = trackdyn::test::build(linear_case());
-  Model& m = built.model;
-  const State x0 = released_state(m);
-  m.speed = speed;
+  const auto built = trackdyn::test::build(linear_case());
+  const Model& m = built.model;
+  const State x0 = released_state(m, built.scenario);
+  Scenario scenario = built.scenario;
+  scenario.gravity = false;
+  scenario.speed = speed;
   const double h = 2e-6;
-  const Balance b = run_balance(m, x0, h, std::lround(duration / h));
-  const Balance b1 = run_balance(m, x0, h_order, std::lround(duration / h_order));
-  const Balance b2 = run_balance(m, x0, h_order / 2, 2 * std::lround(duration / h_order));
+  const Balance b = run_balance(m, scenario, x0, h, std::lround(duration / h));
+  const Balance b1 = run_balance(m, scenario, x0, h_order, std::lround(duration / h_order));
+  const Balance b2 = run_balance(m, scenario, x0, h_order / 2, 2 * std::lround(duration / h_order));
   INFO("V = " << speed << " m/s: E0 = " << b.e0 << " J, E(T) = " << b.e1 << " J, W_damping = " << b.w_damp
               << " J, W_drive = " << b.w_drive << " J, W_load = " << b.w_load << " J; balance error "
               << b.error() << " at 2 us; " << b1.error() << " at " << h_order << " s, " << b2.error()
@@ -155,15 +158,18 @@ TEST_CASE("energy balance: moving at 100 km/h with the drive work", "[verificati
 }
 
 TEST_CASE("rk4 converges at order 4 on a linear case", "[verification]") {
-  auto built = trackdyn::test::build(linear_case());
-  Model& m = built.model;
-  const State x0 = released_state(m);
-  m.speed = 0.0;
+  const auto built = trackdyn::test::build(linear_case());
+  const Model& m = built.model;
+  const State x0 = released_state(m, built.scenario);
+  Scenario scenario = built.scenario;
+  scenario.gravity = false;
+  scenario.speed = 0.0;
   const double duration = 4e-3;
   auto final_state = [&](double h) {
     Workspace ws(m);
     State x = x0;
-    trackdyn::test::integrate_rk4(m, ws, x, 0.0, h, std::lround(duration / h), [](const State&, double) {});
+    trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, h, std::lround(duration / h),
+                                  [](const State&, double) {});
     return x;
   };
   const State ref = final_state(0.25e-6);  // 8x finer than the finest step below: its error ~ 1/4096 of e(2us)

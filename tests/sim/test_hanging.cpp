@@ -104,14 +104,15 @@ TEST_CASE("hanging sleeper: ballast force exactly zero while the gap is open", "
   // The wheelset starts 3.9 m before the hanging sleeper (x = 5.7 m) and rolls over it.
   const auto built = trackdyn::test::build(hanging_case("1.8 m"));
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   const int i = kHanging - 1;
   const trackdyn::core::SleeperSite& site = m.sleepers[i];
   const trackdyn::core::SleeperType& type = m.sleeper_types[site.type];
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   trackdyn::core::State d(x.size());
-  trackdyn::core::Rhs(m, ws)(x, d, 0.0);
+  trackdyn::core::Rhs(m, scenario, ws)(x, d, 0.0);
   // Statics: the wheel is far away, so the sleeper hangs 1 mm above the ballast: exactly no force.
   const auto q0 = x.segment(m.layout.sleeper_q() + site.q_offset, type.size());
   for (Eigen::Index b = 0; b < type.bed.rows(); ++b)
@@ -121,7 +122,7 @@ TEST_CASE("hanging sleeper: ballast force exactly zero while the gap is open", "
   long open = 0, closed = 0, violations = 0;
   const double h = 10e-6;
   const long n = std::lround((9.0 - 1.8) / (100 / 3.6) / h);
-  trackdyn::test::integrate_rk4(m, ws, x, 0.0, h, n, [&](const trackdyn::core::State& s, double) {
+  trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, h, n, [&](const trackdyn::core::State& s, double) {
     const auto q = s.segment(m.layout.sleeper_q() + site.q_offset, type.size());
     bool all_open = true;
     for (Eigen::Index b = 0; b < type.bed.rows(); ++b)

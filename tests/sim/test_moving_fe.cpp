@@ -113,11 +113,12 @@ long num_steps(double speed) { return std::lround((kEnd - kStart) / speed / kSte
 History run_modal(const std::string& text, double speed, bool hanging) {
   const auto built = trackdyn::test::build(text);
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   trackdyn::core::State d(x.size());
-  trackdyn::core::Rhs(m, ws)(x, d, 0.0);
+  trackdyn::core::Rhs(m, scenario, ws)(x, d, 0.0);
   History h;
   if (hanging) h.gap_weightless = built.info.gap_weightless[kHanging - 1];
   h.static_rail = ws.rail_u_wheel[0];
@@ -129,7 +130,7 @@ History run_modal(const std::string& text, double speed, bool hanging) {
     for (int i = 0; i < kSleepers; ++i) h.ballast_max[i] = std::max(h.ballast_max[i], ws.ballast_force[i]);
   };
   record();
-  trackdyn::test::integrate_rk4(m, ws, x, 0.0, kStep, num_steps(speed),
+  trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, kStep, num_steps(speed),
                                 [&](const trackdyn::core::State&, double) { record(); });
   return h;
 }

@@ -236,6 +236,7 @@ TEST_CASE("receptance: peaks and static limit against a frequency-domain FE trac
   const RailSection sec;  // the kRailTable values
   const auto built = trackdyn::test::build(case_text(t));
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   FeTrack fe(sec, t, 10);  // element length spacing / 10
   REQUIRE_THAT(fe.rail_mass(), trackdyn::test::WithinRel(sec.density * sec.area * t.length(), kElementRel));
 
@@ -254,7 +255,7 @@ TEST_CASE("receptance: peaks and static limit against a frequency-domain FE trac
     st.add_force(x, 1.0);
     st.solve();
     const double static_flex = st.displacement(x);
-    const trackdyn::core::PointReceptance h(m, x);
+    const trackdyn::core::PointReceptance h(m, scenario, x);
     const Complex h1 = h(1.0);  // 1 Hz: (1 Hz / f_track)^2 ~ 1e-4 from statics
     std::printf("static limit at x = %.2f m: FE static %.6e m/N, modal |H(1 Hz)| %.6e m/N (%+.3f %%)\n", x,
                 static_flex, std::abs(h1), 100 * (std::abs(h1) / static_flex - 1));
@@ -278,7 +279,7 @@ TEST_CASE("receptance: peaks and static limit against a frequency-domain FE trac
   const auto t0 = std::chrono::steady_clock::now();
   double modal_seconds = 0;
   for (double x : {x_span, x_seat}) {
-    const trackdyn::core::PointReceptance h(m, x);
+    const trackdyn::core::PointReceptance h(m, scenario, x);
     std::vector<double> hm, hf;
     const auto tm0 = std::chrono::steady_clock::now();
     for (double v : f) hm.push_back(std::abs(h(v)));
@@ -318,6 +319,7 @@ TEST_CASE("receptance equals the finite-difference linearisation of the time-dom
                            "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"1.8 t\", radius = \"0.46 m\" }\n";
   const auto built = trackdyn::test::build(text);
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   using trackdyn::core::State;
   using trackdyn::core::StateLayout;
   trackdyn::core::Model track = m;
@@ -327,8 +329,8 @@ TEST_CASE("receptance equals the finite-difference linearisation of the time-dom
   REQUIRE(L.n_nodes() > 0);
   trackdyn::core::Workspace ws(track);
   State xs = State::Zero(L.size());
-  trackdyn::core::solve_static(track, ws, xs, 0.0);
-  const trackdyn::core::Rhs rhs(track, ws);
+  trackdyn::core::solve_static(track, scenario, ws, xs, 0.0);
+  const trackdyn::core::Rhs rhs(track, scenario, ws);
   const int n = L.size();
   Eigen::MatrixXd jac(n, n);
   State xp = xs, fp(n), fm(n);
@@ -347,8 +349,8 @@ TEST_CASE("receptance equals the finite-difference linearisation of the time-dom
   m.rail.beam->evaluate(x0, wx.data(), nullptr, nullptr, nullptr);
   double worst = 0;
   for (int rail : {trackdyn::core::kBothRails, 0}) {
-    const trackdyn::core::PointReceptance h(m, x0, rail);
-    const trackdyn::core::PointReceptance h_full(m, x0, rail, false);  // the coupled 2 ns system
+    const trackdyn::core::PointReceptance h(m, scenario, x0, rail);
+    const trackdyn::core::PointReceptance h_full(m, scenario, x0, rail, false);  // the coupled 2 ns system
     CHECK(h.open_bed_points() == 2 * 4);  // the two void sleepers, four bed points each
     CHECK(h.static_state_solved());
     const double a[2] = {1.0, rail == 0 ? 0.0 : 1.0};
@@ -375,9 +377,9 @@ TEST_CASE("receptance equals the finite-difference linearisation of the time-dom
 TEST_CASE("receptance: bad excitation point or rail", "[input]") {
   const Track t;
   const auto built = trackdyn::test::build(case_text(t));
-  CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, -0.1), trackdyn::InputError);
-  CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, t.length() + 0.1), trackdyn::InputError);
-  CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, 1.0, 2), trackdyn::InputError);
-  const trackdyn::core::PointReceptance h(built.model, 10.0);
+  CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, built.scenario, -0.1), trackdyn::InputError);
+  CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, built.scenario, t.length() + 0.1), trackdyn::InputError);
+  CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, built.scenario, 1.0, 2), trackdyn::InputError);
+  const trackdyn::core::PointReceptance h(built.model, built.scenario, 10.0);
   CHECK_THROWS_AS(h(0.0), trackdyn::InputError);
 }

@@ -92,9 +92,10 @@ secondary = { stiffness = "0.8 MN/m", damping = "40 kNs/m" }
 }
 
 /// The static state with a deterministic velocity field on top, so that every damper contributes.
-trackdyn::core::State test_state(const trackdyn::core::Model& m, trackdyn::core::Workspace& ws) {
+trackdyn::core::State test_state(const trackdyn::core::Model& m, const trackdyn::core::Scenario& scenario,
+                                 trackdyn::core::Workspace& ws) {
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   const trackdyn::core::StateLayout& L = m.layout;
   for (int r = 0; r < 2; ++r)
     for (int n = 0; n < m.rail.size(); ++n) x[L.rail_v(r) + n] = 1e-3 * std::sin(0.7 * n + r);
@@ -108,14 +109,15 @@ trackdyn::core::State test_state(const trackdyn::core::Model& m, trackdyn::core:
 TEST_CASE("One right-hand-side call allocates nothing", "[unit]") {
   const trackdyn::core::BuiltModel built = trackdyn::test::build(alloc_case());
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   REQUIRE(m.sleeper_types.size() == 2);
   REQUIRE(m.layout.n_nodes() > 0);
   REQUIRE(m.num_wheelsets() == 4);
   trackdyn::core::Workspace ws(m);
   REQUIRE(ws.sleeper_runs.size() == 3);
-  const trackdyn::core::State x = test_state(m, ws);
+  const trackdyn::core::State x = test_state(m, scenario, ws);
   trackdyn::core::State dxdt(x.size());
-  const trackdyn::core::Rhs rhs(m, ws);
+  const trackdyn::core::Rhs rhs(m, scenario, ws);
   rhs(x, dxdt, 0.0);  // not counted: first touch
   const long before = g_allocations.load();
   rhs(x, dxdt, 0.0);
@@ -138,12 +140,13 @@ TEST_CASE("One right-hand-side call allocates nothing", "[unit]") {
 TEST_CASE("The batched right-hand side matches the modal equations sleeper by sleeper", "[unit]") {
   const trackdyn::core::BuiltModel built = trackdyn::test::build(alloc_case());
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   const trackdyn::core::StateLayout& L = m.layout;
   trackdyn::core::Workspace ws(m);
-  const trackdyn::core::State x = test_state(m, ws);
+  const trackdyn::core::State x = test_state(m, scenario, ws);
   trackdyn::core::State dxdt(x.size());
   const double t = 3e-3;
-  trackdyn::core::Rhs(m, ws)(x, dxdt, t);
+  trackdyn::core::Rhs(m, scenario, ws)(x, dxdt, t);
 
   // Sleepers: v' = weight + psi_seat^T F_p - B^T F_b - c v - omega^2 q, each sleeper on its own, from the
   // model's per-type matrices (not the transposed copies the RHS uses); seat displacements = psi_seat q.
@@ -188,7 +191,7 @@ TEST_CASE("The batched right-hand side matches the modal equations sleeper by sl
   }
   Eigen::MatrixXd wheel_w(nr, m.num_wheelsets());
   for (int k = 0; k < m.num_wheelsets(); ++k) {
-    m.rail.beam->evaluate(m.wheelset_position(k, t), wbuf.data(), nullptr, nullptr, nullptr);
+    m.rail.beam->evaluate(scenario.wheelset_position(m, k, t), wbuf.data(), nullptr, nullptr, nullptr);
     wheel_w.col(k) = wbuf;
   }
   double max_force = ws.contact_force.cwiseAbs().maxCoeff();

@@ -88,6 +88,7 @@ TEST_CASE("a fresh workspace holds the initial value; one right-hand side writes
           "[unit]") {
   const trackdyn::core::BuiltModel built = trackdyn::test::build(scratch_case());
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   REQUIRE(m.layout.n_nodes() > 0);
   trackdyn::core::Workspace ws(m);
   CHECK(is_initial(ws.pad_force[0]));
@@ -98,9 +99,9 @@ TEST_CASE("a fresh workspace holds the initial value; one right-hand side writes
   // The static state is computed with a workspace of its own, so the one under test is fresh for the call.
   trackdyn::core::Workspace ws_static(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws_static, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws_static, x, 0.0);
   trackdyn::core::State dxdt(x.size());
-  const trackdyn::core::Rhs rhs(m, ws);
+  const trackdyn::core::Rhs rhs(m, scenario, ws);
   rhs(x, dxdt, 0.0);
   CHECK(dxdt.allFinite());
   for (int r = 0; r < 2; ++r) {

@@ -74,22 +74,23 @@ TEST_CASE("static analysis: a wheelset rolling two bays at 1 km/h reproduces ana
   // The slow dynamic run, sampled when the wheel passes each static position (t_k = k static_step / V).
   const auto built = trackdyn::test::build(case_text(false));
   const trackdyn::core::Model& m = built.model;
-  REQUIRE(trackdyn::core::estimate_stability(m, kStep).h_rho <= trackdyn::core::kRk4StabilityLimit);
+  const trackdyn::core::Scenario& scenario = built.scenario;
+  REQUIRE(trackdyn::core::estimate_stability(m, scenario, kStep).h_rho <= trackdyn::core::kRk4StabilityLimit);
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   const long per_position = std::lround(kStaticStep / kSpeed / kStep);
   REQUIRE(std::abs(per_position * kStep * kSpeed - kStaticStep) < 1e-12);
   std::vector<double> dyn_force = {0.0}, dyn_rail = {0.0}, dyn_x = {0.0};
   {
     trackdyn::core::State d(x.size());
-    trackdyn::core::Rhs(m, ws)(x, d, 0.0);
+    trackdyn::core::Rhs(m, scenario, ws)(x, d, 0.0);
     dyn_force[0] = ws.contact_force[0];
     dyn_rail[0] = ws.rail_u_wheel[0];
     dyn_x[0] = ws.wheel_x[0];
   }
   long k = 0;
-  trackdyn::test::integrate_rk4(m, ws, x, 0.0, kStep, per_position * (npos - 1),
+  trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, kStep, per_position * (npos - 1),
                                 [&](const trackdyn::core::State&, double) {
                                   if (++k % per_position) return;
                                   dyn_force.push_back(ws.contact_force[0]);

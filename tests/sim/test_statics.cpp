@@ -61,11 +61,12 @@ struct Result {
 Result solve_model(const TrackCase& t) {
   const auto built = trackdyn::test::build(case_text(t));
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   trackdyn::core::State d(x.size());
-  trackdyn::core::Rhs(m, ws)(x, d, 0.0);
+  trackdyn::core::Rhs(m, scenario, ws)(x, d, 0.0);
   return {ws.rail_u_wheel[0], ws.pad_force.maxCoeff(), ws.ballast_force.maxCoeff()};
 }
 

@@ -53,13 +53,14 @@ depth = "0.5 mm"
 TEST_CASE("symmetry: left and right rails equal under a symmetric vehicle", "[verification]") {
   const auto built = trackdyn::test::build(symmetric_case());
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   double worst_force = 0, worst_u = 0, worst_pad = 0, force_range = 0;
   const double f_static = ws.contact_force[0];
   // 12 ms at 120 km/h: 0.4 m, through the 0.3 m dip with the leading wheelset.
-  trackdyn::test::integrate_rk4(m, ws, x, 0.0, 5e-6, 2400, [&](const trackdyn::core::State&, double) {
+  trackdyn::test::integrate_rk4(m, scenario, ws, x, 0.0, 5e-6, 2400, [&](const trackdyn::core::State&, double) {
     for (int k = 0; k < m.num_wheelsets(); ++k) {
       const double f0 = ws.contact_force[2 * k], f1 = ws.contact_force[2 * k + 1];
       worst_force = std::max(worst_force, std::abs(f0 - f1) / std::max(std::abs(f0), 0.1 * f_static));

@@ -89,6 +89,7 @@ double sphere_constant(const Wheel& w) {
 TEST_CASE("train: each wheelset has its own vehicle's contact law, radius and steel", "[unit]") {
   const trackdyn::core::BuiltModel built = trackdyn::test::build(train_case());
   const trackdyn::core::Model& m = built.model;
+  const trackdyn::core::Scenario& scenario = built.scenario;
   REQUIRE(m.num_wheelsets() == 3);
   REQUIRE(m.contact.size() == 3);
   using trackdyn::contact::ContactModel;
@@ -105,9 +106,9 @@ TEST_CASE("train: each wheelset has its own vehicle's contact law, radius and st
   // Statics: each wheel carries half its wheelset's weight and load, and compresses by its own law.
   trackdyn::core::Workspace ws(m);
   trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size());
-  trackdyn::core::solve_static(m, ws, x, 0.0);
+  trackdyn::core::solve_static(m, scenario, ws, x, 0.0);
   trackdyn::core::State d(x.size());
-  trackdyn::core::Rhs(m, ws)(x, d, 0.0);
+  trackdyn::core::Rhs(m, scenario, ws)(x, d, 0.0);
   const double wheel_load = 0.5 * (kMass * kG + kLoad);
   const double expected[3] = {std::pow(wheel_load / sphere_constant(kWheel1), 2.0 / 3.0),
                               std::pow(wheel_load / sphere_constant(kWheel2), 2.0 / 3.0), wheel_load / kLinear};

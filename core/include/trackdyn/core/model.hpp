@@ -1,6 +1,7 @@
 #pragma once
 // The constant model (STYLE "Model / Data split"): parameters, precomputed modal matrices and positions.
-// Built once from a case (model_builder.hpp); every algorithm takes (Model, Workspace, state).
+// Built once from a case (model_builder.hpp) and never changed after; what a run does with it (start, speed,
+// gravity) is its Scenario (scenario.hpp). Every algorithm takes (Model, Scenario, Workspace, state).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -104,19 +105,12 @@ struct Model {
   std::vector<contact::WheelRailContact> contact;  ///< per wheelset (its vehicle's law, its wheel radius)
   contact::RailIrregularity irregularity[2];
   std::vector<WheelsetExcitation> wheel_defects;  ///< per wheelset (empty: none)
-  double speed = 0;          ///< V [m/s], >= 0
-  double x_start = 0;        ///< x of the first wheelset at t = 0 [m]
-  bool gravity = true;
   double rail_distance = 1.5;  ///< [m]
   std::vector<std::shared_ptr<const contact::ForceCurve>> pad_curves;  ///< owned here, pointed to by pads
 
   std::vector<double> sleeper_x;  ///< [m], ascending (for the wheel's neighbouring pads)
   int num_sleepers() const { return static_cast<int>(sleepers.size()); }
   int num_wheelsets() const { return vehicle ? vehicle->num_wheelsets() : 0; }
-  /// x of wheelset w at time t: x_start + V t + (its x in the vehicle frame, <= 0).
-  double wheelset_position(int w, double t) const {
-    return x_start + speed * t + vehicle->wheelset_x(w);
-  }
 };
 
 }  // namespace trackdyn::core

@@ -6,6 +6,7 @@
 
 #include "trackdyn/core/case.hpp"
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/scenario.hpp"
 
 namespace trackdyn::core {
 
@@ -64,12 +65,13 @@ struct ModelInfo {
 struct BuiltModel {
   Model model;
   ModelInfo info;
+  Scenario scenario;  ///< the case's run: speed (0 in a static analysis), start, gravity
 };
 
 /// The same model without its vehicle: the track under its own weight (state layout without vehicle blocks).
 Model track_alone(const Model& m);
 
-/// Builds the model of a case. Throws InputError with every problem (file-less keys) it finds.
+/// Builds the model and the scenario of a case. Throws InputError with every problem (file-less keys) it finds.
 BuiltModel build_model(const Case& c);
 
 }  // namespace trackdyn::core

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/scenario.hpp"
 
 namespace trackdyn::core {
 
@@ -43,7 +44,8 @@ class PointReceptance {
   /// displacement per unit force on one) or 0 / 1 (force and displacement on that rail). Throws InputError for
   /// an x outside the rail or a rail index other than -1, 0, 1; NumericalError when the self-weight state fails.
   /// use_symmetry = false always solves the coupled 2 ns system (for tests of the symmetric split).
-  PointReceptance(const Model& m, double x, int rail = kBothRails, bool use_symmetry = true);
+  PointReceptance(const Model& m, const Scenario& scenario, double x, int rail = kBothRails,
+                  bool use_symmetry = true);
 
   /// H at frequency f [Hz], > 0 (the rigid rail modes make f = 0 singular) [m/N].
   std::complex<double> operator()(double frequency) const;
@@ -80,7 +82,7 @@ class PointReceptance {
 /// Bed points whose ballast carries load in the track's self-weight state, per sleeper and bed point (see the
 /// header comment for when the state is solved); *solved tells whether it was. When pad_tangent is given it
 /// receives the pad tangent stiffness at each rail seat (2 i + r) in that state [N/m] (k_p without a curve).
-std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved = nullptr,
+std::vector<std::vector<bool>> self_weight_contact(const Model& m, const Scenario& scenario, bool* solved = nullptr,
                                                    std::vector<double>* pad_tangent = nullptr);
 
 }  // namespace trackdyn::core

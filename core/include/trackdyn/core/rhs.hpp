@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/scenario.hpp"
 
 namespace trackdyn::core {
 
@@ -52,20 +53,21 @@ struct Workspace {
 
 class Rhs {
  public:
-  Rhs(const Model& model, Workspace& ws) : m_(model), ws_(ws) {}
+  Rhs(const Model& model, const Scenario& scenario, Workspace& ws) : m_(model), s_(scenario), ws_(ws) {}
   /// dx/dt = f(x, t). Fills the workspace with every force of this evaluation.
   void operator()(const State& x, State& dxdt, double t) const;
 
  private:
   const Model& m_;
+  const Scenario& s_;
   Workspace& ws_;
 };
 
 /// The kinetic and strain energy of the track and vehicle (modes, pads, supports, suspension springs, contact,
 /// static-correction springs) at state x. It does not include the potential of weights and dead loads: a balance
 /// with dead loads must add their work itself. Valid with linear pads; the workspace must hold the forces at x
-/// (call the Rhs first).
-double mechanical_energy(const Model& m, const Workspace& ws, const State& x);
+/// (call the Rhs first). The scenario gives the contact laws.
+double mechanical_energy(const Model& m, const Scenario& s, const Workspace& ws, const State& x);
 /// Instantaneous dissipated power (modal, pad, support and suspension dampers) at x; forces from the workspace.
 double dissipated_power(const Model& m, const Workspace& ws, const State& x);
 
