@@ -3,6 +3,13 @@ add_library(trackdyn_core
   src/state_layout.cpp
   src/residual_flexibility.cpp
   src/rhs.cpp
+  src/element.cpp
+  src/elements/railpads.cpp
+  src/elements/support_stacks.cpp
+  src/elements/wheel_rail.cpp
+  src/substructures/rails.cpp
+  src/substructures/sleepers.cpp
+  src/substructures/vehicle.cpp
   src/static_solver.cpp
   src/model_builder.cpp
   src/filter.cpp

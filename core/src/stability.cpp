@@ -11,7 +11,7 @@
 
 namespace trackdyn::core {
 
-StabilityEstimate estimate_stability(const Model& m, double h) {
+StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, double h) {
   StabilityEstimate e;
   auto consider = [&](double rho, const std::string& what) {
     if (rho > e.rho) {
@@ -19,32 +19,15 @@ StabilityEstimate estimate_stability(const Model& m, double h) {
       e.source = what;
     }
   };
-  const double rail_max = std::sqrt(m.rail.coeff.omega2.maxCoeff());
-  e.omega_max = rail_max;
-  consider(rail_max, "highest rail mode");
-  for (const SleeperType& t : m.sleeper_types) {
-    const double w = std::sqrt(t.coeff.omega2.maxCoeff());
-    e.omega_max = std::max(e.omega_max, w);
-    consider(w, "highest sleeper mode");
+  // the substructures' highest modes, then every element's stiffest admissible tangent
+  for (const auto& sub : m.substructures) {
+    const StiffestRate r = sub->highest_rate(m);
+    e.omega_max = std::max(e.omega_max, r.rho);
+    consider(r.rho, r.source);
   }
-  for (const SleeperSite& s : m.sleepers) {
-    for (const contact::SupportPoint& p : s.bed)
-      if (p.node_is_state()) consider(contact::node_rate_constant(p), "USP interface node");
-    const SleeperType& t = m.sleeper_types[s.type];
-    // pad on the sleeper's rail seat: modal stiffness k w^2 summed over the sleeper's modes ~ k * sum w_seat^2,
-    // with the pad's steepest tangent
-    consider(std::sqrt(s.pad.steepest_stiffness() * t.seat.row(0).squaredNorm()), "railpad on the sleeper");
-  }
-  if (m.vehicle && m.num_wheelsets() > 0) {
-    const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
-    for (int k = 0; k < m.num_wheelsets(); ++k) {
-      const double f = std::max(loads[2 * k], 1.0);
-      const contact::WheelRailContact& law = m.contact[static_cast<std::size_t>(k)];
-      const double kc = law.stiffness_at_load(f);
-      const double k_series = kc / (1.0 + kc * m.rail.residual_flexibility);
-      const double mw = m.vehicle->mass()[m.vehicle->body_dofs(m.vehicle->wheelset_body(k)).bounce];
-      consider(std::sqrt(k_series / (0.5 * mw)), "wheel on the contact spring");
-    }
+  for (const auto& el : m.elements) {
+    const StiffestRate r = el->stiffest_rate(m, scenario);
+    consider(r.rho, r.source);
   }
   e.h_rho = h * e.rho;
   e.h_omega = h * e.omega_max;
@@ -59,9 +42,9 @@ std::string three_digits(double v) {
 }
 }  // namespace
 
-void require_stable_step(const Case& c, const Model& m) {
+void require_stable_step(const Case& c, const Model& m, const Scenario& scenario) {
   if (c.simulation.analysis != Analysis::dynamic || c.simulation.integrator != Integrator::rk4) return;
-  const StabilityEstimate est = estimate_stability(m, c.simulation.time_step);
+  const StabilityEstimate est = estimate_stability(m, scenario, c.simulation.time_step);
   if (est.h_rho <= kRk4StabilityLimit) return;
   const double h_max = kRk4StabilityLimit / est.rho;
   throw InputError({{c.path, 0, 0, "simulation.time_step",

@@ -24,16 +24,9 @@ struct Unknowns {
 /// vehicle: the coordinate's mass; interface node: its damping c_u + c_b, the node's rate times it is a force).
 Eigen::VectorXd residual_scales(const Model& m) {
   const StateLayout& L = m.layout;
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(L.size());
-  const double rail_mass = m.rail.mass > 0 ? m.rail.mass : 1.0;
-  for (int r = 0; r < 2; ++r) s.segment(L.rail_q(r), L.n_rail()).setConstant(std::sqrt(rail_mass));
-  for (const SleeperSite& site : m.sleepers) {
-    const SleeperType& t = m.sleeper_types[site.type];
-    s.segment(L.sleeper_q() + site.q_offset, t.size()).setConstant(std::sqrt(t.mass));
-    for (std::size_t b = 0; b < site.bed.size(); ++b)
-      if (site.node[b] >= 0) s[L.nodes() + site.node[b]] = site.bed[b].c_usp + site.bed[b].c_ballast;
-  }
-  if (m.num_wheelsets() > 0) s.segment(L.vehicle_q(), L.n_vehicle()) = m.vehicle->mass();
+  Eigen::VectorXd s = Eigen::VectorXd::Ones(L.size());
+  for (const auto& sub : m.substructures) sub->residual_scales(m, s);
+  for (const auto& el : m.elements) el->residual_scales(m, s);
   return s;
 }
 
@@ -61,23 +54,20 @@ Unknowns unknowns(const Model& m) {
 
 }  // namespace
 
-double total_weight(const Model& m) {
+double total_weight(const Model& m, const Scenario& scenario) {
   double w = 0.0;
-  if (m.gravity) {
-    w += 2.0 * m.rail.mass * kGravity;
-    for (const SleeperSite& s : m.sleepers) w += m.sleeper_types[s.type].mass * kGravity;
-  }
-  if (m.vehicle) w += m.vehicle->total_vertical_load(m.gravity);
+  for (const auto& sub : m.substructures) w += sub->weight(m, scenario);
   return std::max(w, 1.0);
 }
 
 namespace {
 
-StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, const StaticOptions& options) {
+StaticResult newton_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
+                           const StaticOptions& options) {
   const StateLayout& L = m.layout;
   const Unknowns u = unknowns(m);
   const int n = static_cast<int>(u.state_index.size());
-  const Rhs rhs(m, ws);
+  const Rhs rhs(m, scenario, ws);
   for (const Block& b : L.blocks())  // at rest
     if (b.kind == BlockKind::kVelocity) x.segment(b.offset, b.size).setZero();
 
@@ -96,7 +86,7 @@ StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, co
   };
 
   StaticResult result;
-  result.weight = total_weight(m);
+  result.weight = total_weight(m, scenario);
   const double tol = options.tolerance * result.weight;
   residual(x, res);
   std::vector<bool> active = closed_set();
@@ -155,36 +145,38 @@ StaticResult newton_static(const Model& m, Workspace& ws, State& x, double t, co
 
 }  // namespace
 
-StaticResult solve_static(const Model& m, Workspace& ws, State& x, double t, const StaticOptions& options) {
+StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
+                          const StaticOptions& options) {
   // A cold start (no wheel in contact) with Hertz contact: at delta = 0 the Hertz stiffness 1.5 C_H delta^0.5
   // is 0, so the Newton Jacobian sees a vehicle floating on nothing and its first steps are unreliable (it
   // failed for some USP cases). The state is first solved with a bilateral linear contact of the Hertz secant
   // stiffness at the mean static wheel load, k = C_H^(2/3) F^(1/3) (at delta = (F / C_H)^(2/3) both give F), and
-  // the Hertz solve starts from there.
+  // the Hertz solve starts from there. The linear laws replace the Hertz ones in a copy of the scenario.
   const int nw = m.num_wheelsets();
   bool any_hertz = false;
-  for (const contact::WheelRailContact& law : m.contact) any_hertz = any_hertz || law.model == contact::ContactModel::kHertz;
+  for (int k = 0; k < nw; ++k) any_hertz = any_hertz || scenario.contact(m, k).model == contact::ContactModel::kHertz;
   if (any_hertz && nw > 0) {
-    const Rhs rhs(m, ws);
+    const Rhs rhs(m, scenario, ws);
     State dxdt(x.size());
     rhs(x, dxdt, t);
     const bool cold = ws.contact_force.head(2 * nw).maxCoeff() <= 0.0;
     if (cold) {
-      const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, m.gravity);
+      const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, scenario.gravity);
       const double f = std::max(loads.mean(), 1.0);
-      Model linear = m;
-      for (contact::WheelRailContact& law : linear.contact) law = law.secant_at_load(f);
-      Workspace wl(linear);
+      Scenario linear = scenario;
+      linear.contact_override.clear();
+      for (int k = 0; k < nw; ++k) linear.contact_override.push_back(scenario.contact(m, k).secant_at_load(f));
+      Workspace wl(m);
       State trial = x;
       try {
-        newton_static(linear, wl, trial, t, options);
+        newton_static(m, linear, wl, trial, t, options);
         x = trial;
       } catch (const NumericalError&) {
         // keep x: the Hertz solve below starts cold and reports its own failure
       }
     }
   }
-  return newton_static(m, ws, x, t, options);
+  return newton_static(m, scenario, ws, x, t, options);
 }
 
 }  // namespace trackdyn::core

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/scenario.hpp"
 
 namespace trackdyn::core {
 
@@ -37,8 +38,9 @@ struct Workspace {
   Eigen::VectorXd bed_force;             ///< [N] at every bed point (sleeper-major)
   Eigen::VectorXd ballast_force;         ///< [N] total per sleeper
   Eigen::VectorXd bed_z, bed_zdot;       ///< scratch: every bed point's sleeper displacement and velocity
-  Eigen::VectorXd rail_f[2];             ///< modal forces on the rails
-  Eigen::VectorXd sleeper_f;             ///< modal forces on the sleepers
+  /// Modal forces on every substructure, indexed like the state (the rows of each velocity block): set to the
+  /// weights by the substructures' kinematics, added to by the elements, read by the substructures' dynamics.
+  Eigen::VectorXd force;
   Eigen::MatrixXd wheel_w, wheel_dw;     ///< rail modes (n x nw) and their slopes at the wheels
   Eigen::VectorXd wheel_x;               ///< [m] (nw)
   Eigen::VectorXd contact_force;         ///< [N] (2 w + r)
@@ -52,21 +54,22 @@ struct Workspace {
 
 class Rhs {
  public:
-  Rhs(const Model& model, Workspace& ws) : m_(model), ws_(ws) {}
+  Rhs(const Model& model, const Scenario& scenario, Workspace& ws) : m_(model), s_(scenario), ws_(ws) {}
   /// dx/dt = f(x, t). Fills the workspace with every force of this evaluation.
   void operator()(const State& x, State& dxdt, double t) const;
 
  private:
   const Model& m_;
+  const Scenario& s_;
   Workspace& ws_;
 };
 
 /// The kinetic and strain energy of the track and vehicle (modes, pads, supports, suspension springs, contact,
 /// static-correction springs) at state x. It does not include the potential of weights and dead loads: a balance
 /// with dead loads must add their work itself. Valid with linear pads; the workspace must hold the forces at x
-/// (call the Rhs first).
-double mechanical_energy(const Model& m, const Workspace& ws, const State& x);
+/// (call the Rhs first). The scenario gives the contact laws.
+double mechanical_energy(const Model& m, const Scenario& s, const Workspace& ws, const State& x);
 /// Instantaneous dissipated power (modal, pad, support and suspension dampers) at x; forces from the workspace.
-double dissipated_power(const Model& m, const Workspace& ws, const State& x);
+double dissipated_power(const Model& m, const Scenario& s, const Workspace& ws, const State& x);
 
 }  // namespace trackdyn::core

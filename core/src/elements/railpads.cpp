@@ -1,0 +1,110 @@
+// Railpads between each rail seat and the rail above it (SPEC §3 "Railpad"), compression χ = u_rail − u_seat:
+// the spring part S in series with the rail's residual flexibility r0 (contact::Railpad::series_spring) and the
+// damper on χ̇. The pad force pushes the rail up and the sleeper down: f_rail −= w(x_i) F, f_sleeper += ψ_seat F.
+#include <cmath>
+
+#include "../builtin_parts.hpp"
+#include "trackdyn/core/rhs.hpp"
+
+namespace trackdyn::core {
+
+namespace {
+
+using Eigen::Map;
+using Eigen::MatrixXd;
+
+class Railpads final : public Element {
+ public:
+  std::string name() const override { return "railpad"; }
+
+  void add_forces(const Model& m, const Scenario&, const State&, double, Workspace& w, State&) const override {
+    const StateLayout& L = m.layout;
+    const int ns = m.num_sleepers();
+    const double r0 = m.rail.residual_flexibility;
+    for (int i = 0; i < ns; ++i) {
+      const contact::Railpad& pad = m.sleepers[i].pad;
+      for (int r = 0; r < 2; ++r) {
+        const int j = 2 * i + r;
+        const double chi = w.seat_u[r][i] - w.sleeper_seat_u[j];
+        const double chi_dot = w.seat_v[r][i] - w.sleeper_seat_v[j];
+        const double spring = pad.series_spring(chi, r0);
+        w.pad_spring[j] = spring;
+        w.pad_force[j] = spring + pad.damping * chi_dot;
+      }
+    }
+    // rails: one column-major matrix-vector product per rail
+    for (int i = 0; i < ns; ++i) {
+      w.pad_rail[0][i] = w.pad_force[2 * i];
+      w.pad_rail[1][i] = w.pad_force[2 * i + 1];
+    }
+    for (int r = 0; r < 2; ++r) w.force.segment(L.rail_v(r), m.rail.size()).noalias() -= m.rail.seat_modes * w.pad_rail[r];
+    // sleepers: one product per run of one type
+    for (const SleeperRun& run : w.sleeper_runs) {
+      const SleeperType& type = m.sleeper_types[run.type];
+      Map<MatrixXd> f(w.force.data() + L.sleeper_v() + run.q_offset, type.size(), run.count);
+      f.noalias() += type.seat_tr * Map<const MatrixXd>(w.pad_force.data() + 2 * run.first, 2, run.count);
+    }
+  }
+
+  // A pad on the sleeper's modal mass at its seat: rho ~ sqrt(k Σ ψ_seat²) with the steepest tangent.
+  StiffestRate stiffest_rate(const Model& m, const Scenario&) const override {
+    StiffestRate r;
+    for (const SleeperSite& s : m.sleepers) {
+      const SleeperType& t = m.sleeper_types[s.type];
+      const double rho = std::sqrt(s.pad.steepest_stiffness() * t.seat.row(0).squaredNorm());
+      if (rho > r.rho) r = {rho, "railpad on the sleeper"};
+    }
+    return r;
+  }
+
+  void add_dynamic_stiffness(const Model& m, double omega, const Linearisation& lin,
+                             DynamicStiffness& k) const override {
+    for (int i = 0; i < m.num_sleepers(); ++i) {
+      const SleeperType& type = m.sleeper_types[m.sleepers[i].type];
+      for (int r = 0; r < 2; ++r) {
+        const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(i)};
+        const ModalPoint seat = sleeper_point(m, i, type.seat.row(r).transpose());
+        k.add_spring(rail, seat, m.sleepers[i].pad.complex_stiffness(omega, lin.pad_tangent[2 * i + r]));
+      }
+    }
+  }
+
+  // Linear pads and the residual springs form a linear network driven by the modal compressions χ_m and δ_m:
+  // its energy is (1/2) Σ force x imposed displacement (Clapeyron): the pad share S χ_m / 2.
+  double stored_energy(const Model& m, const Scenario&, const Workspace& w, const State& x) const override {
+    double e = 0.0;
+    for (int i = 0; i < m.num_sleepers(); ++i) {
+      const SleeperSite& site = m.sleepers[i];
+      const SleeperType& type = m.sleeper_types[site.type];
+      const auto q = x.segment(m.layout.sleeper_q() + site.q_offset, type.size());
+      for (int r = 0; r < 2; ++r)
+        e += contact::Railpad::stored_energy(w.pad_spring[2 * i + r], w.seat_u[r][i] - type.seat.row(r).dot(q));
+    }
+    return e;
+  }
+
+  double dissipated_power(const Model& m, const Scenario&, const Workspace& w, const State& x) const override {
+    double p = 0.0;
+    for (int i = 0; i < m.num_sleepers(); ++i) {
+      const SleeperSite& site = m.sleepers[i];
+      const SleeperType& type = m.sleeper_types[site.type];
+      const auto v = x.segment(m.layout.sleeper_v() + site.q_offset, type.size());
+      for (int r = 0; r < 2; ++r) p += site.pad.dissipated_power(w.seat_v[r][i] - type.seat.row(r).dot(v));
+    }
+    return p;
+  }
+
+  std::vector<std::string> validate(const Model& m) const override {
+    std::vector<std::string> out;
+    for (int i = 0; i < m.num_sleepers(); ++i)
+      for (const std::string& p : m.sleepers[i].pad.validate())
+        out.push_back("sleeper " + std::to_string(i + 1) + ": " + p);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const Element> make_railpads() { return std::make_shared<Railpads>(); }
+
+}  // namespace trackdyn::core

@@ -1,0 +1,149 @@
+// Wheel–rail contact, one per wheel (SPEC §3 "Wheel–rail contact"): δ = z_wheel − u_rail(x_w) − η_rail(x_w) −
+// η_wheel, with the residual flexibility r0 under the wheel and the cross terms r(d) to the pads within the
+// kernel's range (residual_flexibility.hpp):
+//   u_w = u_m + r0 F − Σ r(d_j) S_j,  S_j = S_j0 + k_eff,j r(d_j) F
+//   => δ_c = δ_m + Σ r(d_j) S_j0,  δ + (r0 − Σ k_eff,j r(d_j)²) F(δ) = δ_c  (contact::WheelRailContact::series).
+// The contact force pushes the rail down at the wheel, f_rail += w(x_w) F; its residual deflection loads the
+// nearby pads by k_eff r(d) F, which this element adds to them (rail and sleeper side). It follows the railpads
+// in Model::elements: it reads their spring parts.
+#include <algorithm>
+#include <cmath>
+
+#include "../builtin_parts.hpp"
+#include "trackdyn/core/rhs.hpp"
+#include "trackdyn/vehicle/statics.hpp"
+
+namespace trackdyn::core {
+
+namespace {
+
+class WheelRailContacts final : public Element {
+ public:
+  std::string name() const override { return "wheel-rail contact"; }
+
+  void add_forces(const Model& m, const Scenario& s, const State& x, double t, Workspace& w,
+                  State&) const override {
+    w.drive_power = 0.0;
+    const int nw = m.num_wheelsets();
+    if (nw == 0) return;
+    const StateLayout& L = m.layout;
+    const RailModel& rail = m.rail;
+    const int nr = rail.size();
+    const double r_res = rail.residual_flexibility;
+    const vehicle::VehicleModel& veh = *m.vehicle;
+    const double* vq = x.data() + L.vehicle_q();
+    for (int k = 0; k < nw; ++k) {
+      const double xw = s.wheelset_position(m, k, t);
+      w.wheel_x[k] = xw;
+      rail.table->evaluate(xw, w.wheel_w.col(k).data(), w.wheel_dw.col(k).data());
+      // the pads within reach: sleepers with |x_i - x_w| < kernel_range
+      const auto lo = std::lower_bound(m.sleeper_x.begin(), m.sleeper_x.end(), xw - rail.kernel_range);
+      const auto hi = std::upper_bound(m.sleeper_x.begin(), m.sleeper_x.end(), xw + rail.kernel_range);
+      const int i0 = static_cast<int>(lo - m.sleeper_x.begin());
+      const int i1 = static_cast<int>(hi - m.sleeper_x.begin());
+      // their cross flexibility r(d), its slope, and the pads' series stiffness (the same for both rails)
+      for (int i = i0; i < i1; ++i) {
+        w.near_r[i - i0] = rail.cross_flexibility(m.sleeper_x[i] - xw, &w.near_dr[i - i0]);
+        w.near_k[i - i0] = m.sleepers[i].pad.series_tangent(0.0, r_res);
+      }
+      for (int r = 0; r < 2; ++r) {
+        const auto qr = x.segment(L.rail_q(r), nr);
+        const double u_m = w.wheel_w.col(k).dot(qr);
+        const double du = w.wheel_dw.col(k).dot(qr);
+        double eta = 0.0, deta = 0.0;
+        if (!m.irregularity[r].empty()) {
+          eta = m.irregularity[r].value(xw);
+          deta = m.irregularity[r].slope(xw);
+        }
+        if (!m.wheel_defects.empty()) {
+          const WheelsetExcitation& e = m.wheel_defects[k];
+          if (!e.wheel[r].empty()) {
+            const double radius = veh.wheelset_radius(k);
+            const double theta = (xw - e.x0) / radius;
+            eta += e.wheel[r].value(theta);
+            deta += e.wheel[r].derivative(theta) / radius;
+          }
+        }
+        const double delta_m = veh.wheel_displacement(vq, k, r) - u_m - eta;
+        double delta_c = delta_m, r_eff = r_res;
+        for (int i = i0; i < i1; ++i) {
+          delta_c += w.near_r[i - i0] * w.pad_spring[2 * i + r];
+          r_eff -= w.near_k[i - i0] * w.near_r[i - i0] * w.near_r[i - i0];
+        }
+        const contact::SeriesContact sc = s.contact(m, k).series(delta_c, r_eff);
+        const double force = sc.force;
+        double u_res = r_res * force;
+        double kernel_power = 0.0;  // V dE/dx_w through the position-dependent cross terms: -V Σ r'(d) F S
+        auto f_rail = w.force.segment(L.rail_v(r), nr);
+        for (int i = i0; i < i1; ++i) {
+          const double ds = w.near_k[i - i0] * w.near_r[i - i0] * force;
+          w.pad_spring[2 * i + r] += ds;
+          w.pad_force[2 * i + r] += ds;
+          // the pad's extra force on the rail (up) and on its sleeper (down)
+          const SleeperSite& site = m.sleepers[i];
+          const SleeperType& type = m.sleeper_types[site.type];
+          f_rail.noalias() -= rail.seat_modes.col(i) * ds;
+          w.force.segment(L.sleeper_v() + site.q_offset, type.size()).noalias() += type.seat_tr.col(r) * ds;
+          u_res -= w.near_r[i - i0] * w.pad_spring[2 * i + r];
+          kernel_power -= s.speed * w.near_dr[i - i0] * force * w.pad_spring[2 * i + r];
+        }
+        const int j = 2 * k + r;
+        w.delta[j] = sc.delta;
+        w.delta_m[j] = delta_m;
+        w.contact_force[j] = force;
+        w.rail_u_wheel[j] = u_m + u_res;
+        f_rail.noalias() += w.wheel_w.col(k) * force;  // the wheel pushes the rail down
+        // Work of the prescribed forward motion (energy balance): -F V (u' + eta').
+        w.drive_power += kernel_power - force * s.speed * (du + deta);
+      }
+    }
+  }
+
+  // The contact linearised at the static wheel load, in series with r0, on an unsprung half-wheelset.
+  StiffestRate stiffest_rate(const Model& m, const Scenario& s) const override {
+    StiffestRate out;
+    if (!m.vehicle || m.num_wheelsets() == 0) return out;
+    const Eigen::VectorXd loads = vehicle::static_wheel_loads(*m.vehicle, s.gravity);
+    for (int k = 0; k < m.num_wheelsets(); ++k) {
+      const double f = std::max(loads[2 * k], 1.0);
+      const double kc = s.contact(m, k).stiffness_at_load(f);
+      const double k_series = kc / (1.0 + kc * m.rail.residual_flexibility);
+      const double mw = m.vehicle->mass()[m.vehicle->body_dofs(m.vehicle->wheelset_body(k)).bounce];
+      const double rho = std::sqrt(k_series / (0.5 * mw));
+      if (rho > out.rho) out = {rho, "wheel on the contact spring"};
+    }
+    return out;
+  }
+
+  // The receptance is the track's alone: no wheel on it.
+  void add_dynamic_stiffness(const Model&, double, const Linearisation&, DynamicStiffness&) const override {}
+
+  // The contact's own energy plus the residual springs' share of the linear network (Clapeyron; approximate with
+  // cross terms).
+  double stored_energy(const Model& m, const Scenario& s, const Workspace& w, const State&) const override {
+    double e = 0.0;
+    for (int j = 0; j < 2 * m.num_wheelsets(); ++j) {
+      const double f = w.contact_force[j];
+      e += s.contact(m, j / 2).stored_energy(f, w.delta[j]) + 0.5 * f * (w.delta_m[j] - w.delta[j]);
+    }
+    return e;
+  }
+
+  double dissipated_power(const Model&, const Scenario&, const Workspace&, const State&) const override {
+    return 0.0;
+  }
+
+  std::vector<std::string> validate(const Model& m) const override {
+    std::vector<std::string> out;
+    for (std::size_t k = 0; k < m.contact.size(); ++k)
+      for (const std::string& p : m.contact[k].validate())
+        out.push_back("wheelset " + std::to_string(k + 1) + " contact: " + p);
+    return out;
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<const Element> make_wheel_rail_contacts() { return std::make_shared<WheelRailContacts>(); }
+
+}  // namespace trackdyn::core

@@ -1,0 +1,59 @@
+// The vehicle: lumped masses and suspensions in physical coordinates (blocks vehicle.q/v, vehicle/), loaded by the
+// wheel–rail contact forces: q' = v, M v' = −K q − D v + weights + wheel forces (VehicleModel::accelerations).
+#include "../builtin_parts.hpp"
+#include "trackdyn/core/rhs.hpp"
+
+namespace trackdyn::core {
+
+namespace {
+
+class Vehicle final : public Substructure {
+ public:
+  std::string name() const override { return "vehicle"; }
+
+  void kinematics(const Model& m, const Scenario&, const State& x, double, Workspace&,
+                  State& dxdt) const override {
+    const StateLayout& L = m.layout;
+    if (m.num_wheelsets() > 0) dxdt.segment(L.vehicle_q(), L.n_vehicle()) = x.segment(L.vehicle_v(), L.n_vehicle());
+  }
+
+  void dynamics(const Model& m, const Scenario& s, const State& x, Workspace& w, State& dxdt) const override {
+    if (m.num_wheelsets() == 0) return;
+    const StateLayout& L = m.layout;
+    m.vehicle->accelerations(x.data() + L.vehicle_q(), x.data() + L.vehicle_v(), w.contact_force.data(),
+                             dxdt.data() + L.vehicle_v(), s.gravity);
+  }
+
+  double energy(const Model& m, const State& x) const override {
+    if (m.num_wheelsets() == 0) return 0.0;
+    const StateLayout& L = m.layout;
+    const Eigen::VectorXd q = x.segment(L.vehicle_q(), L.n_vehicle());
+    const Eigen::VectorXd v = x.segment(L.vehicle_v(), L.n_vehicle());
+    return m.vehicle->kinetic_energy(v) + m.vehicle->potential_energy(q);
+  }
+
+  double dissipated_power(const Model& m, const State& x) const override {
+    if (m.num_wheelsets() == 0) return 0.0;
+    const Eigen::VectorXd v = x.segment(m.layout.vehicle_v(), m.layout.n_vehicle());
+    return v.dot(m.vehicle->damping() * v);
+  }
+
+  void residual_scales(const Model& m, Eigen::VectorXd& scale) const override {
+    if (m.num_wheelsets() > 0) scale.segment(m.layout.vehicle_q(), m.layout.n_vehicle()) = m.vehicle->mass();
+  }
+
+  double weight(const Model& m, const Scenario& s) const override {
+    return m.vehicle ? m.vehicle->total_vertical_load(s.gravity) : 0.0;
+  }
+
+  // The suspension's own modes are slow; the wheel on its contact spring is the contact element's rate.
+  StiffestRate highest_rate(const Model&) const override { return {}; }
+
+  void add_dynamic_stiffness(const Model&, double, DynamicStiffness&) const override {}
+};
+
+}  // namespace
+
+std::shared_ptr<const Substructure> make_vehicle() { return std::make_shared<Vehicle>(); }
+
+}  // namespace trackdyn::core
