@@ -401,31 +401,36 @@ Model track_alone(const Model& m) {
   return track;
 }
 
-BuiltModel build_model(const Case& c) {
-  BuiltModel out;
-  Model& m = out.model;
-  ModelInfo& info = out.info;
-  std::vector<InputProblem> problems;
-  auto problem = [&](const std::string& key, const std::string& msg) {
-    problems.push_back({c.path, 0, 0, key, msg});
-  };
+namespace {
 
-  // Sizes first: a case that cannot fit the machine is refused before anything large is allocated.
-  info.size = estimate_size(c);
-  {
-    const SizeEstimate& e = info.size;
-    if (e.steps > kMaxSteps)
-      problem(c.simulation.analysis == Analysis::dynamic ? "simulation.time_step" : "simulation.static_step",
-              "the run would take " + count_text(e.steps) + " steps, more than the limit of " +
-                  count_text(kMaxSteps) + " (check simulation.speed, start and end)");
-    if (e.samples > kMaxSamples)
-      problem("simulation.output_rate", "the run would write " + count_text(e.samples) +
-                                            " samples, more than the limit of " + count_text(kMaxSamples));
-    if (!problems.empty()) throw InputError(problems);
-    check_memory(c, e);
+/// The problems build_model finds, thrown together as one InputError (file-less keys).
+struct Problems {
+  const Case& c;
+  std::vector<InputProblem> list;
+  void operator()(const std::string& key, const std::string& msg) { list.push_back({c.path, 0, 0, key, msg}); }
+  void throw_if_any() const {
+    if (!list.empty()) throw InputError(list);
   }
+};
 
-  // Rail section: the profile, then explicit values (SPEC §4 [rail]).
+/// Sizes first: a case that cannot fit the machine is refused before anything large is allocated.
+void check_sizes(const Case& c, ModelInfo& info, Problems& problem) {
+  info.size = estimate_size(c);
+  const SizeEstimate& e = info.size;
+  if (e.steps > kMaxSteps)
+    problem(c.simulation.analysis == Analysis::dynamic ? "simulation.time_step" : "simulation.static_step",
+            "the run would take " + count_text(e.steps) + " steps, more than the limit of " +
+                count_text(kMaxSteps) + " (check simulation.speed, start and end)");
+  if (e.samples > kMaxSamples)
+    problem("simulation.output_rate", "the run would write " + count_text(e.samples) +
+                                          " samples, more than the limit of " + count_text(kMaxSamples));
+  problem.throw_if_any();
+  check_memory(c, e);
+}
+
+/// The rail section (the profile, then explicit values, SPEC §4 [rail]), length and sleeper positions, in info.
+/// Returns the pinned-pinned frequency at the damping's reference spacing [rad/s].
+double resolve_rail(const Case& c, ModelInfo& info) {
   const modes::RailProfile& prof = modes::rail_profile(c.rail.profile);
   const modes::BeamSection rs = resolve_rail_section(c.rail);
   info.rail_section = rs;
@@ -433,14 +438,35 @@ BuiltModel build_model(const Case& c) {
   info.rail_head_radius = c.rail.head_radius.value_or(prof.head_radius);
   info.rail_length = rail_length(c.track, c.sections);
   info.sleeper_x = sleeper_positions(c.track, c.sections);
-  const std::vector<std::size_t> sec_of = sleeper_sections(c.sections);
-  const int ns = static_cast<int>(info.sleeper_x.size());
-
   const double ref_spacing = c.rail.damping.reference_spacing.value_or(c.sections.front().spacing);
   const double omega_pp = pinned_pinned_omega(rs, info.rail_theory, ref_spacing);
   info.pinned_pinned_hz = omega_pp / (2.0 * M_PI);
+  return omega_pp;
+}
 
-  // Rails.
+/// The static correction's cross terms: the residual kernel r(d) and r'(d) on a 1 cm grid, multiplied by the
+/// C1 smoothstep taper between kKernelTaperStart and kKernelRange (see there).
+void build_residual_kernel(const Case& c, const ModelInfo& info, RailModel& rail) {
+  rail.kernel_step = 0.01;
+  rail.kernel = residual_kernel(info.rail_section, info.rail_theory, 2.0 * M_PI * c.rail.max_frequency,
+                                rail.kernel_step, kKernelRange, &rail.kernel_slope);
+  rail.kernel_range = rail.kernel_step * static_cast<double>(rail.kernel.size() - 1);
+  const double width = rail.kernel_range - kKernelTaperStart;
+  for (std::size_t j = 0; j < rail.kernel.size(); ++j) {
+    const double d = rail.kernel_step * static_cast<double>(j);
+    if (d <= kKernelTaperStart) continue;
+    const double t = std::min(1.0, (d - kKernelTaperStart) / width);
+    const double taper = 1.0 - t * t * (3.0 - 2.0 * t), dtaper = -6.0 * t * (1.0 - t) / width;
+    rail.kernel_slope[j] = rail.kernel_slope[j] * taper + rail.kernel[j] * dtaper;
+    rail.kernel[j] *= taper;
+  }
+}
+
+/// The rails: free-free beam modes, their table, modal damping, the modes above every sleeper, the modal weight
+/// and the static correction (residual flexibility r0 and the cross terms).
+void build_rail(const Case& c, const ModelInfo& info, double omega_pp, Model& m) {
+  const modes::BeamSection& rs = info.rail_section;
+  const int ns = static_cast<int>(info.sleeper_x.size());
   auto beam = std::make_shared<modes::FreeFreeBeam>(rs, info.rail_length, info.rail_theory,
                                                     c.rail.max_frequency);
   m.rail.beam = beam;
@@ -458,25 +484,14 @@ BuiltModel build_model(const Case& c) {
       c.rail.static_correction
           ? residual_flexibility(rs, info.rail_theory, 2.0 * M_PI * c.rail.max_frequency)
           : 0.0;
-  if (c.rail.static_correction) {
-    m.rail.kernel_step = 0.01;
-    m.rail.kernel = residual_kernel(rs, info.rail_theory, 2.0 * M_PI * c.rail.max_frequency, m.rail.kernel_step,
-                                    kKernelRange, &m.rail.kernel_slope);
-    m.rail.kernel_range = m.rail.kernel_step * static_cast<double>(m.rail.kernel.size() - 1);
-    const double width = m.rail.kernel_range - kKernelTaperStart;
-    for (std::size_t j = 0; j < m.rail.kernel.size(); ++j) {
-      const double d = m.rail.kernel_step * static_cast<double>(j);
-      if (d <= kKernelTaperStart) continue;
-      const double t = std::min(1.0, (d - kKernelTaperStart) / width);
-      const double taper = 1.0 - t * t * (3.0 - 2.0 * t), dtaper = -6.0 * t * (1.0 - t) / width;
-      m.rail.kernel_slope[j] = m.rail.kernel_slope[j] * taper + m.rail.kernel[j] * dtaper;
-      m.rail.kernel[j] *= taper;
-    }
-  }
+  if (c.rail.static_correction) build_residual_kernel(c, info, m.rail);
   m.sleeper_x = info.sleeper_x;
   m.rail_distance = c.track.rail_distance;
+}
 
-  // Sleeper types: one per section with its own [sleeper], one shared by all the others.
+/// Sleeper types: one per section with its own [sleeper], one shared by all the others. Returns each section's
+/// type.
+std::vector<int> build_sleeper_types(const Case& c, double omega_pp, Model& m) {
   std::vector<int> type_of_section(c.sections.size());
   int default_type = -1;
   for (std::size_t s = 0; s < c.sections.size(); ++s) {
@@ -495,22 +510,43 @@ BuiltModel build_model(const Case& c) {
     t.seat_tr = t.seat.transpose();
     t.bed_tr = t.bed.transpose();
   }
+  return type_of_section;
+}
 
-  // Voids: the clearance per sleeper (reference state resolved below).
-  std::vector<double> clearance(ns, 0.0);
-  std::vector<GapReference> reference(ns, GapReference::weightless);
-  std::vector<bool> hanging(ns, false);
+/// The voids, per sleeper: the clearance, the state it is given in, and whether the sleeper has a void.
+struct Voids {
+  std::vector<double> clearance;
+  std::vector<GapReference> reference;
+  std::vector<bool> hanging;
+};
+
+Voids place_voids(const Case& c, const std::vector<double>& sleeper_x) {
+  const std::size_t ns = sleeper_x.size();
+  Voids out{std::vector<double>(ns, 0.0), std::vector<GapReference>(ns, GapReference::weightless),
+            std::vector<bool>(ns, false)};
   for (const Void& v : c.voids) {
-    const std::vector<double> g = void_gaps(v, info.sleeper_x);
+    const std::vector<double> g = void_gaps(v, sleeper_x);
     for (std::size_t k = 0; k < v.sleepers.size(); ++k) {
       const int i = v.sleepers[k] - 1;
-      clearance[i] = g[k];
-      reference[i] = v.reference;
-      hanging[i] = true;
+      out.clearance[i] = g[k];
+      out.reference[i] = v.reference;
+      out.hanging[i] = true;
     }
   }
+  return out;
+}
 
-  // Sleepers, pads, bed points and support nodes.
+/// What the sleepers add to the state: their modes and the support nodes (damped USPs).
+struct SleeperCounts {
+  int modes = 0;
+  int nodes = 0;
+};
+
+/// Sleepers, pads, bed points (each with its void's clearance) and support nodes.
+SleeperCounts place_sleepers(const Case& c, const ModelInfo& info, const std::vector<int>& type_of_section,
+                             const Voids& voids, Model& m) {
+  const std::vector<std::size_t> sec_of = sleeper_sections(c.sections);
+  const int ns = static_cast<int>(info.sleeper_x.size());
   int q_offset = 0, node = 0;
   m.n_bed_points = 0;
   for (int i = 0; i < ns; ++i) {
@@ -540,23 +576,27 @@ BuiltModel build_model(const Case& c) {
         p.k_usp = sec.usp->stiffness * share;
         p.c_usp = sec.usp->damping * share;
       }
-      p.gap = clearance[i];
+      p.gap = voids.clearance[i];
       site.bed.push_back(p);
       site.node.push_back(p.node_is_state() ? node++ : -1);
       ++m.n_bed_points;
     }
     m.sleepers.push_back(std::move(site));
   }
+  return {q_offset, node};
+}
 
-  // Vehicle (a train of one or more) and contact.
+/// Per body of the (train) description, in its order: the vehicle and the wheelset table it came from, so that
+/// each wheelset of the model gets its own vehicle's contact law and its own radius and steel.
+struct WheelSource {
+  std::size_t vehicle = 0;
+  double radius = 0, profile_radius = 0, youngs_modulus = 0, poisson_ratio = 0;
+};
+
+/// The vehicle (a train of one or more). Returns where each body's wheels come from.
+std::vector<WheelSource> build_vehicle(const Case& c, Model& m) {
   std::vector<vehicle::VehicleDescription> vehicles;
   std::vector<double> offsets;
-  // Per body of the (train) description, in its order: the vehicle and the wheelset table it came from, so that
-  // each wheelset of the model gets its own vehicle's contact law and its own radius and steel.
-  struct WheelSource {
-    std::size_t vehicle = 0;
-    double radius = 0, profile_radius = 0, youngs_modulus = 0, poisson_ratio = 0;
-  };
   std::vector<WheelSource> wheel_of_body;
   for (std::size_t i = 0; i < c.vehicles.size(); ++i) {
     const VehicleSettings& v = c.vehicles[i];
@@ -579,6 +619,13 @@ BuiltModel build_model(const Case& c) {
   const vehicle::VehicleDescription desc =
       vehicles.size() == 1 ? vehicles.front() : vehicle::make_train(vehicles, offsets);
   m.vehicle = std::make_shared<vehicle::VehicleModel>(desc);
+  return wheel_of_body;
+}
+
+/// Each wheelset's contact law: its own vehicle's [contact], a Hertz constant from its own wheel and the rail.
+void build_contact(const Case& c, const ModelInfo& info, const std::vector<WheelSource>& wheel_of_body, Model& m,
+                   Problems& problem) {
+  const modes::BeamSection& rs = info.rail_section;
   // The rail's Poisson ratio: given, or that of isotropic steel with the rail's own E and G (case.hpp).
   const double rail_nu = c.rail.poisson_ratio.value_or(rs.youngs_modulus / (2.0 * rs.shear_modulus) - 1.0);
   if (!(rail_nu > -1.0 && rail_nu <= 0.5))
@@ -608,10 +655,13 @@ BuiltModel build_model(const Case& c) {
       }
     }
   }
-  out.scenario.gravity = c.simulation.gravity;
-  out.scenario.speed = c.simulation.analysis == Analysis::dynamic ? c.simulation.speed : 0.0;
+}
 
-  // Start and end (SPEC §2: every wheelset at least end_clearance from both rail ends).
+/// The run: gravity and speed (0 in a static analysis) and the start in the scenario; the start and end (SPEC
+/// §2: every wheelset at least end_clearance from both rail ends) and the summary window in info.
+void plan_run(const Case& c, const Model& m, ModelInfo& info, Scenario& scenario, Problems& problem) {
+  scenario.gravity = c.simulation.gravity;
+  scenario.speed = c.simulation.analysis == Analysis::dynamic ? c.simulation.speed : 0.0;
   const int nw = m.vehicle->num_wheelsets();
   const double rear = m.vehicle->wheelset_x(nw - 1);  // <= 0
   const double lo = c.track.end_clearance - rear;
@@ -629,15 +679,17 @@ BuiltModel build_model(const Case& c) {
   if (info.end < info.start)
     problem("simulation.end", "the run ends (" + six_digits(info.end) + " m) before it starts (" +
                                   six_digits(info.start) + " m): the rails are too short for the vehicle");
-  out.scenario.x_start = info.start;
+  scenario.x_start = info.start;
   info.window_start = c.summary.window_start.value_or(info.start + 3.0);
   info.window_end = c.summary.window_end.value_or(info.end);
   for (int k = 0; k < nw; ++k) {  // wheelset k runs over [start, end] + its (<= 0) offset
     const double xk = m.vehicle->wheelset_x(k);
     info.enters_window.push_back(info.start + xk <= info.window_end && info.end + xk >= info.window_start);
   }
+}
 
-  // Excitation.
+/// Rail irregularities: each on its rail or both.
+void build_irregularities(const Case& c, Model& m) {
   for (const Irregularity& irr : c.irregularities) {
     for (int r = 0; r < 2; ++r) {
       if (irr.rails != RailSelection::both && static_cast<int>(irr.rails) != r) continue;
@@ -647,108 +699,156 @@ BuiltModel build_model(const Case& c) {
         m.irregularity[r].add(contact::load_measured_profile_csv(irr.file, irr.scale));
     }
   }
-  if (!c.wheel_defects.empty()) {
-    m.wheel_defects.resize(nw);
-    for (int k = 0; k < nw; ++k) m.wheel_defects[k].x0 = info.start + m.vehicle->wheelset_x(k);
-    for (std::size_t i = 0; i < c.wheel_defects.size(); ++i) {
-      const WheelDefect& d = c.wheel_defects[i];
-      const std::string table = "wheel_defect[" + std::to_string(i + 1) + "]";
-      if (d.wheelset < 0 || d.wheelset >= nw) {
-        problem(table + ".wheelset", "expected 0.." + std::to_string(nw - 1));
-        continue;
-      }
-      WheelsetExcitation& e = m.wheel_defects[d.wheelset];
-      // theta = (x - x0)/R; the defect reaches the contact point after rolling through `angle`.
-      e.x0 = info.start + m.vehicle->wheelset_x(d.wheelset) + d.angle * m.vehicle->wheelset_radius(d.wheelset);
-      for (int r = 0; r < 2; ++r) {
-        if (d.wheel != RailSelection::both && static_cast<int>(d.wheel) != r) continue;
-        if (d.shape == WheelDefectShape::flat) {
-          const contact::WheelFlat flat{d.length, d.depth, d.rounded, m.vehicle->wheelset_radius(d.wheelset)};
-          // The flat must fit on its wheel (a chord < 2 R, an arc < 2 pi R): the reader cannot check it, it
-          // does not know the wheelset's radius.
-          const std::vector<std::string> bad = flat.validate();
-          // contact::WheelFlat names the key ("wheel_defect.length: ..."); the entry's number is added here.
-          for (const std::string& msg : bad) {
-            const std::size_t colon = msg.find(": ");
-            const std::string key = colon == std::string::npos ? table : msg.substr(0, colon);
-            problem(key.rfind("wheel_defect.", 0) == 0 ? table + key.substr(12) : table,
-                    colon == std::string::npos ? msg : msg.substr(colon + 2));
-          }
-          if (bad.empty()) e.wheel[r].add(flat);
-          if (!bad.empty()) break;  // once per defect, not per wheel
-        } else
-          e.wheel[r].add(contact::load_wheel_profile_csv(d.file));
-      }
+}
+
+/// Wheel defects: each wheel's out-of-roundness, its angle reference where the wheelset starts.
+void build_wheel_defects(const Case& c, const ModelInfo& info, Model& m, Problems& problem) {
+  if (c.wheel_defects.empty()) return;
+  const int nw = m.vehicle->num_wheelsets();
+  m.wheel_defects.resize(nw);
+  for (int k = 0; k < nw; ++k) m.wheel_defects[k].x0 = info.start + m.vehicle->wheelset_x(k);
+  for (std::size_t i = 0; i < c.wheel_defects.size(); ++i) {
+    const WheelDefect& d = c.wheel_defects[i];
+    const std::string table = "wheel_defect[" + std::to_string(i + 1) + "]";
+    if (d.wheelset < 0 || d.wheelset >= nw) {
+      problem(table + ".wheelset", "expected 0.." + std::to_string(nw - 1));
+      continue;
+    }
+    WheelsetExcitation& e = m.wheel_defects[d.wheelset];
+    // theta = (x - x0)/R; the defect reaches the contact point after rolling through `angle`.
+    e.x0 = info.start + m.vehicle->wheelset_x(d.wheelset) + d.angle * m.vehicle->wheelset_radius(d.wheelset);
+    for (int r = 0; r < 2; ++r) {
+      if (d.wheel != RailSelection::both && static_cast<int>(d.wheel) != r) continue;
+      if (d.shape == WheelDefectShape::flat) {
+        const contact::WheelFlat flat{d.length, d.depth, d.rounded, m.vehicle->wheelset_radius(d.wheelset)};
+        // The flat must fit on its wheel (a chord < 2 R, an arc < 2 pi R): the reader cannot check it, it
+        // does not know the wheelset's radius.
+        const std::vector<std::string> bad = flat.validate();
+        // contact::WheelFlat names the key ("wheel_defect.length: ..."); the entry's number is added here.
+        for (const std::string& msg : bad) {
+          const std::size_t colon = msg.find(": ");
+          const std::string key = colon == std::string::npos ? table : msg.substr(0, colon);
+          problem(key.rfind("wheel_defect.", 0) == 0 ? table + key.substr(12) : table,
+                  colon == std::string::npos ? msg : msg.substr(colon + 2));
+        }
+        if (bad.empty()) e.wheel[r].add(flat);
+        if (!bad.empty()) break;  // once per defect, not per wheel
+      } else
+        e.wheel[r].add(contact::load_wheel_profile_csv(d.file));
     }
   }
+}
 
-  // Probes: exact rail modes at fixed points.
-  info.probe_w.resize(nr, static_cast<Eigen::Index>(c.probes.size()));
+/// Probes: exact rail modes at fixed points.
+void place_probes(const Case& c, const Model& m, ModelInfo& info) {
+  info.probe_w.resize(m.rail.beam->size(), static_cast<Eigen::Index>(c.probes.size()));
   for (std::size_t p = 0; p < c.probes.size(); ++p) {
-    beam->evaluate(c.probes[p].x, info.probe_w.col(static_cast<Eigen::Index>(p)).data(), nullptr, nullptr, nullptr);
+    m.rail.beam->evaluate(c.probes[p].x, info.probe_w.col(static_cast<Eigen::Index>(p)).data(), nullptr, nullptr,
+                          nullptr);
     info.probe_rail.push_back(c.probes[p].rail);
   }
+}
 
-  if (!problems.empty()) throw InputError(problems);
-  m.layout = StateLayout(nr, q_offset, node, m.vehicle->num_dofs());
+/// Displacement of bed point b of sleeper i in the state x of the track alone.
+double bed_z(const Model& m, const Model& track, const State& x, int i, std::size_t b) {
+  const SleeperSite& site = m.sleepers[static_cast<std::size_t>(i)];
+  const SleeperType& type = m.sleeper_types[site.type];
+  const auto q = x.segment(track.layout.sleeper_q() + site.q_offset, type.size());
+  return type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
+}
 
-  // Voids given in the self-weight state: find each hanging sleeper's sag under the track's own weight with
-  // its support removed, then put the ballast surface that far below it (SPEC §2, gap_reference). Voids given in
-  // the weightless state: their clearance under self-weight is gap - sag at each bed point while the sleeper
-  // hangs free (the open solve is then the true state), and from a solve with the real gaps where it touches.
+/// Every hanging sleeper's sag under the track's own weight with its support removed: a void given in the
+/// self-weight state puts the ballast surface its clearance below that sag; one given weightless keeps its gap,
+/// gap - sag being its self-weight clearance while it hangs free. Returns whether some weightless void touches
+/// (sag >= gap), so that its self-weight state needs the solve with the real gaps.
+bool hang_voids(const Voids& voids, const Scenario& scenario, Model& m, ModelInfo& info) {
+  const int ns = m.num_sleepers();
+  bool weightless_touch = false;
+  Model track = track_alone(m);
+  for (int i = 0; i < ns; ++i)
+    if (voids.hanging[i])
+      for (auto& p : track.sleepers[i].bed) p.gap = 1.0;  // far away: open
+  Workspace ws(track);
+  State x = State::Zero(track.layout.size());
+  solve_static(track, scenario, ws, x, 0.0);
+  for (int i = 0; i < ns; ++i) {
+    if (!voids.hanging[i]) continue;
+    SleeperSite& site = m.sleepers[i];
+    double mean = 0;
+    for (std::size_t b = 0; b < site.bed.size(); ++b) {
+      const double sag = bed_z(m, track, x, i, b);
+      if (voids.reference[i] == GapReference::self_weight) site.bed[b].gap = voids.clearance[i] + sag;
+      weightless_touch =
+          weightless_touch || (voids.reference[i] == GapReference::weightless && sag >= voids.clearance[i]);
+      mean += site.bed[b].gap - sag;
+    }
+    info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
+  }
+  return weightless_touch;
+}
+
+/// Weightless voids of which some closes under self-weight: their self-weight clearance from the track with its
+/// real gaps.
+void touching_void_gaps(const Voids& voids, const Scenario& scenario, const Model& m, ModelInfo& info) {
+  const Model track = track_alone(m);
+  Workspace ws(track);
+  State x = State::Zero(track.layout.size());
+  solve_static(track, scenario, ws, x, 0.0);
+  for (int i = 0; i < m.num_sleepers(); ++i) {
+    if (!voids.hanging[i] || voids.reference[i] != GapReference::weightless) continue;
+    const SleeperSite& site = m.sleepers[i];
+    double mean = 0;
+    for (std::size_t b = 0; b < site.bed.size(); ++b)
+      mean += std::max(0.0, site.bed[b].gap - bed_z(m, track, x, i, b));
+    info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
+  }
+}
+
+/// The voids' gaps (SPEC §2, gap_reference): the ballast surface of voids given in the self-weight state, and
+/// every void's mean clearance in the weightless and the self-weight state (info). Without gravity the
+/// self-weight state is the weightless one.
+void solve_voids(const Voids& voids, const Scenario& scenario, Model& m, ModelInfo& info) {
+  const int ns = m.num_sleepers();
   info.gap_weightless.assign(ns, 0.0);
   info.gap_self_weight.assign(ns, 0.0);
-  auto bed_z = [&](const Model& track, const State& x, int i, std::size_t b) {
-    const SleeperSite& site = m.sleepers[static_cast<std::size_t>(i)];
-    const SleeperType& type = m.sleeper_types[site.type];
-    const auto q = x.segment(track.layout.sleeper_q() + site.q_offset, type.size());
-    return type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
-  };
   bool any_hanging = false, weightless_touch = false;
-  for (int i = 0; i < ns; ++i) any_hanging = any_hanging || hanging[i];
-  if (any_hanging && out.scenario.gravity) {
-    Model track = track_alone(m);
-    for (int i = 0; i < ns; ++i)
-      if (hanging[i])
-        for (auto& p : track.sleepers[i].bed) p.gap = 1.0;  // far away: open
-    Workspace ws(track);
-    State x = State::Zero(track.layout.size());
-    solve_static(track, out.scenario, ws, x, 0.0);
-    for (int i = 0; i < ns; ++i) {
-      if (!hanging[i]) continue;
-      SleeperSite& site = m.sleepers[i];
-      double mean = 0;
-      for (std::size_t b = 0; b < site.bed.size(); ++b) {
-        const double sag = bed_z(track, x, i, b);
-        if (reference[i] == GapReference::self_weight) site.bed[b].gap = clearance[i] + sag;
-        weightless_touch = weightless_touch || (reference[i] == GapReference::weightless && sag >= clearance[i]);
-        mean += site.bed[b].gap - sag;
-      }
-      info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
-    }
-  }
-  if (weightless_touch) {  // some weightless void closes under self-weight: the track with its real gaps
-    const Model track = track_alone(m);
-    Workspace ws(track);
-    State x = State::Zero(track.layout.size());
-    solve_static(track, out.scenario, ws, x, 0.0);
-    for (int i = 0; i < ns; ++i) {
-      if (!hanging[i] || reference[i] != GapReference::weightless) continue;
-      const SleeperSite& site = m.sleepers[i];
-      double mean = 0;
-      for (std::size_t b = 0; b < site.bed.size(); ++b) mean += std::max(0.0, site.bed[b].gap - bed_z(track, x, i, b));
-      info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
-    }
-  }
+  for (int i = 0; i < ns; ++i) any_hanging = any_hanging || voids.hanging[i];
+  if (any_hanging && scenario.gravity) weightless_touch = hang_voids(voids, scenario, m, info);
+  if (weightless_touch) touching_void_gaps(voids, scenario, m, info);
   for (int i = 0; i < ns; ++i) {
-    if (!hanging[i]) continue;
+    if (!voids.hanging[i]) continue;
     const SleeperSite& site = m.sleepers[i];
     double mean = 0;
     for (const auto& p : site.bed) mean += p.gap;
     mean /= static_cast<double>(site.bed.size());
     info.gap_weightless[i] = mean;
-    if (reference[i] == GapReference::self_weight || !out.scenario.gravity) info.gap_self_weight[i] = clearance[i];
+    if (voids.reference[i] == GapReference::self_weight || !scenario.gravity)
+      info.gap_self_weight[i] = voids.clearance[i];
   }
+}
+
+}  // namespace
+
+BuiltModel build_model(const Case& c) {
+  BuiltModel out;
+  Model& m = out.model;
+  ModelInfo& info = out.info;
+  Problems problem{c, {}};
+  check_sizes(c, info, problem);
+  const double omega_pp = resolve_rail(c, info);
+  build_rail(c, info, omega_pp, m);
+  const std::vector<int> type_of_section = build_sleeper_types(c, omega_pp, m);
+  const Voids voids = place_voids(c, info.sleeper_x);
+  const SleeperCounts counts = place_sleepers(c, info, type_of_section, voids, m);
+  const std::vector<WheelSource> wheel_of_body = build_vehicle(c, m);
+  build_contact(c, info, wheel_of_body, m, problem);
+  plan_run(c, m, info, out.scenario, problem);
+  build_irregularities(c, m);
+  build_wheel_defects(c, info, m, problem);
+  place_probes(c, m, info);
+  problem.throw_if_any();
+  m.layout = StateLayout(m.rail.size(), counts.modes, counts.nodes, m.vehicle->num_dofs());
+  solve_voids(voids, out.scenario, m, info);
   return out;
 }
 

@@ -421,168 +421,241 @@ void write_case_header(H5Writer& h5, const Case& c) {
   h5.write_string("/case/resolved", c.resolved_source);
 }
 
+namespace {
+
+/// What the steps of one run share: the constant model, the run's own copy of its scenario, the workspace and
+/// right-hand side on them, the state, and what the run has done so far.
+struct Run {
+  Run(const Case& run_case, const RunOptions& run_options, const BuiltModel& built,
+      std::chrono::steady_clock::time_point start)
+      : c(run_case), options(run_options), m(built.model), info(built.info), scenario(built.scenario), ws(m),
+        rhs(m, scenario, ws), wall0(start), progress(run_options.progress && isatty(fileno(stderr))),
+        x(State::Zero(m.layout.size())), dxdt(m.layout.size()) {}
+  Run(const Run&) = delete;  // rhs refers to this run's scenario and workspace
+  Run& operator=(const Run&) = delete;
+
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); }
+  bool stop_requested() const { return options.stop && options.stop->load(); }
+
+  const Case& c;
+  const RunOptions& options;
+  const Model& m;
+  const ModelInfo& info;
+  Scenario scenario;  ///< the static analysis moves its start from one load position to the next
+  Workspace ws;
+  const Rhs rhs;
+  std::chrono::steady_clock::time_point wall0;
+  bool progress;                     ///< a progress line on stderr (asked for, and stderr is a terminal)
+  State x, dxdt;                     ///< the state and its rate; ws holds the forces at (x, t)
+  State x_static;                    ///< the static state at the start
+  std::vector<double> static_force;  ///< contact forces in that state [N] (2 w + r)
+  long steps = 0;
+  double end_time = 0.0;             ///< [s]
+  std::string status = "complete";
+};
+
+/// The run file when one is asked for (written as OUT.part): the case header and what the model fixes (degrees
+/// of freedom, sleeper positions, wheelset offsets, modal frequencies). nullptr without an output path.
+std::unique_ptr<H5Writer> open_output(const Case& c, const Model& m, const ModelInfo& info,
+                                      const RunOptions& options) {
+  if (options.output.empty()) return nullptr;
+  const int nw = m.num_wheelsets();
+  check_output_fits(info.size, options.output);
+  auto h5 = std::make_unique<H5Writer>(writing_path(options.output));
+  write_case_header(*h5, c);
+  h5->write_strings("/vehicle/dof_names", m.vehicle->dof_names());
+  h5->write("/sleeper/x", info.sleeper_x, "m");
+  std::vector<double> offsets;
+  for (int k = 0; k < nw; ++k) offsets.push_back(-m.vehicle->wheelset_x(k));
+  h5->write("/vehicle/wheelset_offset", offsets, "m");
+  h5->set_attribute("/vehicle/wheelset_offset", "meaning", "distance of each wheelset behind the leading one");
+  std::vector<double> fr(static_cast<std::size_t>(m.rail.size()));
+  for (int n = 0; n < m.rail.size(); ++n) fr[n] = m.rail.beam->omega()[n] / (2 * M_PI);
+  h5->write("/modes/rail/frequency", fr, "Hz");
+  std::vector<double> fs;
+  for (const SleeperType& t : m.sleeper_types)
+    for (int n = 0; n < t.size(); ++n) fs.push_back(std::sqrt(t.coeff.omega2[n]) / (2 * M_PI));
+  h5->write("/modes/sleeper/frequency", fs, "Hz");
+  h5->set_attribute("/sleeper/x", "numbering", "index i holds sleeper i+1 (files and messages are 1-based)");
+  return h5;
+}
+
+/// The static state at the start (always: it gives the static forces); the run starts from it, or from rest.
+void static_start(Run& run) {
+  const int nw = run.m.num_wheelsets();
+  solve_static(run.m, run.scenario, run.ws, run.x, 0.0);
+  run.rhs(run.x, run.dxdt, 0.0);
+  run.static_force.assign(run.ws.contact_force.data(), run.ws.contact_force.data() + 2 * nw);
+  run.x_static = run.x;
+  if (run.c.simulation.initial == InitialState::rest) run.x.setZero();
+}
+
+/// Static analysis: the static state at each load position start + k static_step (the scenario's start moved,
+/// each solve starting from the previous one), one sample each, and the track stiffness F / u under wheelset 1.
+void run_static_positions(Run& run, Recorder& rec, SummaryTracker& tracker, H5Writer* h5) {
+  std::vector<double> stiffness;
+  const double step = run.c.simulation.static_step;
+  const int npos = std::max(1, static_cast<int>(std::floor((run.info.end - run.info.start) / step + 1e-9)) + 1);
+  for (int k = 0; k < npos; ++k) {
+    if (run.stop_requested()) { run.status = "partial"; break; }
+    run.scenario.x_start = run.info.start + k * step;
+    solve_static(run.m, run.scenario, run.ws, run.x, 0.0);
+    run.rhs(run.x, run.dxdt, 0.0);
+    rec.record(0.0, run.x, run.dxdt, run.ws);
+    tracker.update(0.0, run.ws);
+    for (int r = 0; r < 2; ++r)
+      stiffness.push_back(run.ws.rail_u_wheel[r] != 0 ? run.ws.contact_force[r] / run.ws.rail_u_wheel[r] : 0.0);
+    ++run.steps;
+    progress_line(run.progress, (k + 1.0) / npos, run.elapsed());
+  }
+  if (h5) h5->write("/track/stiffness", stiffness, {stiffness.size() / 2, 2}, "N/m");
+}
+
+/// The contact forces of every sample (2 w + r per sample) and wheelset 1's position at each, for the filtered
+/// extremes.
+struct ForceSeries {
+  std::vector<double> force;  ///< [N]
+  std::vector<double> x;      ///< [m]
+};
+
+/// Fixed-step rk4 from t = 0 to the end, t = k h from the integer step count. The first stage of each step is
+/// the driver's own call, so the tracker sees the forces of every step; every 1/(h rate)-th step is a sample.
+template <class Sample, class Stop>
+void run_rk4(Run& run, SummaryTracker& tracker, double duration, Sample&& sample, Stop&& stopped) {
+  const double h = run.c.simulation.time_step;
+  const double rate = run.c.simulation.output_rate;
+  const long per_sample = std::lround(1.0 / (h * rate));
+  const long nsteps = static_cast<long>(std::ceil(duration / h - 1e-9));
+  odeint::runge_kutta4<State, double, State, double, odeint::vector_space_algebra> stepper;
+  const Rhs& rhs = run.rhs;
+  auto system = [&rhs](const State& st, State& d, double t) { rhs(st, d, t); };
+  for (long k = 0; k <= nsteps; ++k) {
+    const double t = k * h;  // from the integer step count
+    rhs(run.x, run.dxdt, t);
+    if (k % per_sample == 0) sample(k / per_sample, static_cast<double>(k / per_sample) / rate, run.x);
+    tracker.update(h, run.ws);
+    if (k == nsteps) break;
+    if (stopped()) { run.status = "partial"; break; }
+    stepper.do_step(system, run.x, run.dxdt, t, h);
+    ++run.steps;
+  }
+  run.end_time = nsteps * h;
+}
+
+/// Filtered extremes (summary.lowpass): a zero-phase Butterworth of each stored contact-force series, its
+/// extremes taken while that wheelset is inside the window.
+void filtered_extremes(const Run& run, const ForceSeries& series, RunSummary& s) {
+  const int nw = run.m.num_wheelsets();
+  const double rate = run.c.simulation.output_rate;
+  const double w0 = run.info.window_start, w1 = run.info.window_end;
+  s.max_force_filtered.assign(2 * nw, -std::numeric_limits<double>::infinity());
+  s.min_force_filtered.assign(2 * nw, std::numeric_limits<double>::infinity());
+  const std::size_t nt = series.x.size();
+  for (int j = 0; j < 2 * nw; ++j) {
+    std::vector<double> force(nt);
+    for (std::size_t i = 0; i < nt; ++i) force[i] = series.force[i * 2 * nw + j];
+    const std::vector<double> f = lowpass_zero_phase(force, rate, *run.c.summary.lowpass);
+    const double offset = run.m.vehicle->wheelset_x(j / 2);
+    for (std::size_t i = 0; i < nt; ++i) {
+      const double xw = series.x[i] + offset;
+      if (xw < w0 || xw > w1) continue;
+      s.max_force_filtered[j] = std::max(s.max_force_filtered[j], f[i]);
+      s.min_force_filtered[j] = std::min(s.min_force_filtered[j], f[i]);
+    }
+  }
+}
+
+/// Dynamic analysis: from t = 0 until wheelset 1 reaches the end, sampled at t_k = k / rate (SPEC §3).
+void run_dynamic(Run& run, Recorder& rec, SummaryTracker& tracker) {
+  const Case& c = run.c;
+  const int nw = run.m.num_wheelsets();
+  const double duration = (run.info.end - run.info.start) / c.simulation.speed;
+  const double rate = c.simulation.output_rate;
+  const long nsamples = static_cast<long>(std::floor(duration * rate + 1e-9));
+  ForceSeries series;
+  // One sample: t_k = k / rate from the integer k (SPEC §3); ws holds the forces at (x, t).
+  auto sample = [&](long k, double t, const State& xs) {
+    check_finite(run.m, run.scenario, xs, t);
+    rec.record(t, xs, run.dxdt, run.ws);
+    for (int j = 0; j < 2 * nw; ++j) series.force.push_back(run.ws.contact_force[j]);
+    series.x.push_back(run.ws.wheel_x[0]);
+    if (run.progress && k % 200 == 0)
+      progress_line(true, static_cast<double>(k) / std::max(1L, nsamples), run.elapsed());
+  };
+  auto stopped = [&run] { return run.stop_requested(); };
+  if (c.simulation.integrator == Integrator::rk4) {
+    run_rk4(run, tracker, duration, sample, stopped);
+  } else {
+    const AdaptiveResult r = integrate_adaptive(c, run.m, run.scenario, run.rhs, run.x_static, run.x, run.dxdt,
+                                                nsamples, duration, sample,
+                                                [&](double dt) { tracker.update(dt, run.ws); }, stopped);
+    run.steps = r.steps;
+    run.end_time = r.end_time;
+    if (r.stopped) run.status = "partial";
+  }
+  check_finite(run.m, run.scenario, run.x, run.end_time);
+  if (c.summary.lowpass && !series.x.empty()) filtered_extremes(run, series, tracker.summary());
+}
+
+/// A run stopped by a NumericalError: its file is closed and marked partial, and stays OUT.part (only a
+/// complete run takes the final path).
+void close_failed(H5Writer* h5) {
+  if (!h5) return;
+  h5->flush();
+  h5->set_attribute("/", "status", "partial");
+  h5->close();
+}
+
+/// The run's summary; written to the file, which then takes its final path if the run is complete.
+RunSummary write_results(const Run& run, const SummaryTracker& tracker, H5Writer* h5) {
+  RunSummary s = tracker.result();
+  s.static_force = run.static_force;
+  s.status = run.status;
+  s.steps = run.steps;
+  s.wall_seconds = run.elapsed();
+  if (h5) {
+    const int nw = run.m.num_wheelsets();
+    h5->write("/contact/static_force", run.static_force, {static_cast<hsize_t>(nw), 2}, "N");
+    write_summary(*h5, s, nw);
+    h5->set_attribute("/", "status", run.status);
+    if (run.status == "complete")
+      close_and_publish(*h5, run.options.output);
+    else
+      h5->close();  // interrupted: a closed, readable OUT.part marked partial (docs/outputs.md)
+  }
+  return s;
+}
+
+}  // namespace
+
 RunSummary run_case(const Case& c, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
   const BuiltModel built = build_model(c);
-  const Model& m = built.model;
-  const ModelInfo& info = built.info;
-  Scenario scenario = built.scenario;  // the static analysis moves its start from one load position to the next
-  const int nw = m.num_wheelsets();
-  Workspace ws(m);
-  const Rhs rhs(m, scenario, ws);
-  const bool progress = options.progress && isatty(fileno(stderr));
+  Run run(c, options, built, wall0);
 
   // Input the model reveals, checked before any file is written.
-  require_stable_step(c, m, scenario);
+  require_stable_step(c, run.m, run.scenario);
 
-  std::unique_ptr<H5Writer> h5;
-  if (!options.output.empty()) {
-    check_output_fits(info.size, options.output);
-    h5 = std::make_unique<H5Writer>(writing_path(options.output));
-    write_case_header(*h5, c);
-    h5->write_strings("/vehicle/dof_names", m.vehicle->dof_names());
-    h5->write("/sleeper/x", info.sleeper_x, "m");
-    std::vector<double> offsets;
-    for (int k = 0; k < nw; ++k) offsets.push_back(-m.vehicle->wheelset_x(k));
-    h5->write("/vehicle/wheelset_offset", offsets, "m");
-    h5->set_attribute("/vehicle/wheelset_offset", "meaning", "distance of each wheelset behind the leading one");
-    std::vector<double> fr(static_cast<std::size_t>(m.rail.size()));
-    for (int n = 0; n < m.rail.size(); ++n) fr[n] = m.rail.beam->omega()[n] / (2 * M_PI);
-    h5->write("/modes/rail/frequency", fr, "Hz");
-    std::vector<double> fs;
-    for (const SleeperType& t : m.sleeper_types)
-      for (int n = 0; n < t.size(); ++n) fs.push_back(std::sqrt(t.coeff.omega2[n]) / (2 * M_PI));
-    h5->write("/modes/sleeper/frequency", fs, "Hz");
-    h5->set_attribute("/sleeper/x", "numbering", "index i holds sleeper i+1 (files and messages are 1-based)");
-  }
-  Recorder rec(h5.get(), m, scenario, info, c.simulation.analysis == Analysis::dynamic);
+  const std::unique_ptr<H5Writer> h5 = open_output(c, run.m, run.info, options);
+  Recorder rec(h5.get(), run.m, run.scenario, run.info, c.simulation.analysis == Analysis::dynamic);
   {
     std::vector<std::string> names;
     for (const Probe& p : c.probes) names.push_back(p.name);
     rec.set_probe_names(names);
   }
-
-  // Static state at the start (always: it gives the static forces).
-  State x = State::Zero(m.layout.size());
-  solve_static(m, scenario, ws, x, 0.0);
-  State dxdt(m.layout.size());
-  rhs(x, dxdt, 0.0);
-  const std::vector<double> static_force(ws.contact_force.data(), ws.contact_force.data() + 2 * nw);
-  const State x_static = x;
-  if (c.simulation.initial == InitialState::rest) x.setZero();
-
-  const double w0 = info.window_start, w1 = info.window_end;
-  SummaryTracker tracker(m, w0, w1);
-  std::vector<double> force_history;  // for the filtered extremes
-  std::vector<double> force_x;
-  long steps = 0;
-  double end_time = 0.0;
-  std::string status = "complete";
-
+  static_start(run);
+  SummaryTracker tracker(run.m, run.info.window_start, run.info.window_end);
   try {
-    if (c.simulation.analysis == Analysis::static_) {
-      std::vector<double> stiffness;
-      const double step = c.simulation.static_step;
-      const int npos = std::max(1, static_cast<int>(std::floor((info.end - info.start) / step + 1e-9)) + 1);
-      for (int k = 0; k < npos; ++k) {
-        if (options.stop && options.stop->load()) { status = "partial"; break; }
-        scenario.x_start = info.start + k * step;
-        solve_static(m, scenario, ws, x, 0.0);
-        rhs(x, dxdt, 0.0);
-        rec.record(0.0, x, dxdt, ws);
-        tracker.update(0.0, ws);
-        for (int r = 0; r < 2; ++r)
-          stiffness.push_back(ws.rail_u_wheel[r] != 0 ? ws.contact_force[r] / ws.rail_u_wheel[r] : 0.0);
-        ++steps;
-        progress_line(progress, (k + 1.0) / npos,
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
-      }
-      if (h5) h5->write("/track/stiffness", stiffness, {stiffness.size() / 2, 2}, "N/m");
-    } else {
-      const double v = c.simulation.speed;
-      const double duration = (info.end - info.start) / v;
-      const double rate = c.simulation.output_rate;
-      const long nsamples = static_cast<long>(std::floor(duration * rate + 1e-9));
-      // One sample: t_k = k / rate from the integer k (SPEC §3); ws holds the forces at (x, t).
-      auto sample = [&](long k, double t, const State& xs) {
-        check_finite(m, scenario, xs, t);
-        rec.record(t, xs, dxdt, ws);
-        for (int j = 0; j < 2 * nw; ++j) force_history.push_back(ws.contact_force[j]);
-        force_x.push_back(ws.wheel_x[0]);
-        if (progress && k % 200 == 0)
-          progress_line(true, static_cast<double>(k) / std::max(1L, nsamples),
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
-      };
-      auto stopped = [&] { return options.stop && options.stop->load(); };
-      if (c.simulation.integrator == Integrator::rk4) {
-        const double h = c.simulation.time_step;
-        const long per_sample = std::lround(1.0 / (h * rate));
-        const long nsteps = static_cast<long>(std::ceil(duration / h - 1e-9));
-        odeint::runge_kutta4<State, double, State, double, odeint::vector_space_algebra> stepper;
-        auto system = [&rhs](const State& st, State& d, double t) { rhs(st, d, t); };
-        for (long k = 0; k <= nsteps; ++k) {
-          const double t = k * h;  // from the integer step count
-          rhs(x, dxdt, t);
-          if (k % per_sample == 0) sample(k / per_sample, static_cast<double>(k / per_sample) / rate, x);
-          tracker.update(h, ws);
-          if (k == nsteps) break;
-          if (stopped()) { status = "partial"; break; }
-          stepper.do_step(system, x, dxdt, t, h);
-          ++steps;
-        }
-        end_time = nsteps * h;
-      } else {
-        const AdaptiveResult r = integrate_adaptive(c, m, scenario, rhs, x_static, x, dxdt, nsamples, duration,
-                                                    sample, [&](double dt) { tracker.update(dt, ws); }, stopped);
-        steps = r.steps;
-        end_time = r.end_time;
-        if (r.stopped) status = "partial";
-      }
-      check_finite(m, scenario, x, end_time);
-      // Filtered extremes (zero-phase Butterworth of the stored series, inside the window).
-      if (c.summary.lowpass && !force_x.empty()) {
-        RunSummary& s = tracker.summary();
-        s.max_force_filtered.assign(2 * nw, -std::numeric_limits<double>::infinity());
-        s.min_force_filtered.assign(2 * nw, std::numeric_limits<double>::infinity());
-        const std::size_t nt = force_x.size();
-        for (int j = 0; j < 2 * nw; ++j) {
-          std::vector<double> series(nt);
-          for (std::size_t i = 0; i < nt; ++i) series[i] = force_history[i * 2 * nw + j];
-          const std::vector<double> f = lowpass_zero_phase(series, rate, *c.summary.lowpass);
-          const double offset = m.vehicle->wheelset_x(j / 2);
-          for (std::size_t i = 0; i < nt; ++i) {
-            const double xw = force_x[i] + offset;
-            if (xw < w0 || xw > w1) continue;
-            s.max_force_filtered[j] = std::max(s.max_force_filtered[j], f[i]);
-            s.min_force_filtered[j] = std::min(s.min_force_filtered[j], f[i]);
-          }
-        }
-      }
-    }
+    if (c.simulation.analysis == Analysis::static_)
+      run_static_positions(run, rec, tracker, h5.get());
+    else
+      run_dynamic(run, rec, tracker);
   } catch (const NumericalError&) {
-    if (h5) {
-      h5->flush();
-      h5->set_attribute("/", "status", "partial");
-      h5->close();  // closed and marked partial, it stays OUT.part: only a complete run takes the final path
-    }
+    close_failed(h5.get());
     throw;
   }
-  if (progress) std::fprintf(stderr, "\n");
-  RunSummary s = tracker.result();
-  s.static_force = static_force;
-  s.status = status;
-  s.steps = steps;
-  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (h5) {
-    h5->write("/contact/static_force", static_force, {static_cast<hsize_t>(nw), 2}, "N");
-    write_summary(*h5, s, nw);
-    h5->set_attribute("/", "status", status);
-    if (status == "complete")
-      close_and_publish(*h5, options.output);
-    else
-      h5->close();  // interrupted: a closed, readable OUT.part marked partial (docs/outputs.md)
-  }
-  return s;
+  if (run.progress) std::fprintf(stderr, "\n");
+  return write_results(run, tracker, h5.get());
 }
 
 }  // namespace trackdyn::core

@@ -67,7 +67,7 @@ class Rhs {
 /// static-correction springs) at state x. It does not include the potential of weights and dead loads: a balance
 /// with dead loads must add their work itself. Valid with linear pads; the workspace must hold the forces at x
 /// (call the Rhs first). The scenario gives the contact laws.
-double mechanical_energy(const Model& m, const Scenario& s, const Workspace& ws, const State& x);
+double mechanical_energy(const Model& m, const Scenario& scenario, const Workspace& ws, const State& x);
 /// Instantaneous dissipated power (modal, pad, support and suspension dampers) at x; forces from the workspace.
 double dissipated_power(const Model& m, const Workspace& ws, const State& x);
 

@@ -22,11 +22,11 @@ struct StabilityEstimate {
 
 /// Bounds from: the highest rail and sleeper modes; the interface-node rates (k_u + k_b)/(c_u + c_b); the
 /// contact linearised at the static wheel load on an unsprung half-wheelset; a pad on the sleeper's modal mass.
-StabilityEstimate estimate_stability(const Model& m, const Scenario& s, double time_step);
+StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, double time_step);
 
 /// The one step rule that `check` and `run` share: a fixed rk4 step of a dynamic analysis with h rho above
 /// kRk4StabilityLimit is an input error naming the limiting element and the largest accepted step. Adaptive
 /// integrators choose their own steps and pass.
-void require_stable_step(const Case& c, const Model& m, const Scenario& s);
+void require_stable_step(const Case& c, const Model& m, const Scenario& scenario);
 
 }  // namespace trackdyn::core

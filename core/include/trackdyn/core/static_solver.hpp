@@ -23,10 +23,10 @@ struct StaticResult {
 
 /// Solves for the static state at time t (the vehicle where it is at t), starting from x (velocities are set to
 /// zero). Throws NumericalError naming the block with the largest residual when it fails.
-StaticResult solve_static(const Model& m, const Scenario& s, Workspace& ws, State& x, double t,
+StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
                           const StaticOptions& options = {});
 
 /// The reference weight of the convergence test: every mass's weight plus the dead loads [N] (at least 1 N).
-double total_weight(const Model& m, const Scenario& s);
+double total_weight(const Model& m, const Scenario& scenario);
 
 }  // namespace trackdyn::core
