@@ -53,6 +53,7 @@ struct Workspace {
 
 class Rhs {
  public:
+  /// Holds references to all three (they must outlive it): a run that edits its Scenario moves this Rhs's vehicle.
   Rhs(const Model& model, const Scenario& scenario, Workspace& ws) : m_(model), s_(scenario), ws_(ws) {}
   /// dx/dt = f(x, t). Fills the workspace with every force of this evaluation.
   void operator()(const State& x, State& dxdt, double t) const;
