@@ -54,6 +54,7 @@ struct Workspace {
 
 class Rhs {
  public:
+  /// Holds references to all three (they must outlive it): a run that edits its Scenario moves this Rhs's vehicle.
   Rhs(const Model& model, const Scenario& scenario, Workspace& ws) : m_(model), s_(scenario), ws_(ws) {}
   /// dx/dt = f(x, t). Fills the workspace with every force of this evaluation.
   void operator()(const State& x, State& dxdt, double t) const;
@@ -68,7 +69,7 @@ class Rhs {
 /// static-correction springs) at state x. It does not include the potential of weights and dead loads: a balance
 /// with dead loads must add their work itself. Valid with linear pads; the workspace must hold the forces at x
 /// (call the Rhs first). The scenario gives the contact laws.
-double mechanical_energy(const Model& m, const Scenario& s, const Workspace& ws, const State& x);
+double mechanical_energy(const Model& m, const Scenario& scenario, const Workspace& ws, const State& x);
 /// Instantaneous dissipated power (modal, pad, support and suspension dampers) at x; forces from the workspace.
 double dissipated_power(const Model& m, const Scenario& s, const Workspace& ws, const State& x);
 
