@@ -1,14 +1,15 @@
-// `trackdyn receptance CASE --x X [--rail R] [--f F0:F1:DF] [-o OUT.h5] [--set KEY=VALUE ...]` (SPEC §5): the
+// `trackdyn receptance CASE --x X [--rail R] [--f F0:F1:DF] [-o OUT.h5] [--set KEY=VALUE ...]` (docs/cli.md): the
 // linearised track's point receptance (core/receptance.hpp), printed as a table and optionally written to HDF5.
 #include <chrono>
 #include <cmath>
 #include <complex>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "commands.hpp"
+#include "cli.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/h5_writer.hpp"
@@ -22,11 +23,6 @@ namespace trackdyn::app {
 namespace {
 
 constexpr long kMaxFrequencies = 1000000;  ///< a guard against a mistyped step
-
-const char* kUsage =
-    "usage: trackdyn receptance CASE --x X [--rail 0|1|both] [--f F0:F1:DF] [-o OUT.h5] [--set KEY=VALUE ...]\n"
-    "  X: position on the rail with its unit (\"24.3 m\"); F0:F1:DF: frequencies in Hz (units allowed, e.g.\n"
-    "  \"20:2 kHz:1\"), default 20:2000:1; both rails are excited in phase unless --rail names one.\n";
 
 struct Options {
   std::string case_path, output, x_text, f_text = "20:2000:1", rail_text = "both";
@@ -76,47 +72,9 @@ int parse_rail(const std::string& text) {
   throw InputError("--rail: expected 0 (left), 1 (right) or both, got \"" + text + "\"");
 }
 
-Options parse(int argc, char** argv) {
-  Options o;
-  for (int i = 0; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](const char* flag) {
-      if (i + 1 >= argc) throw InputError(std::string(flag) + ": expected a value\n" + kUsage);
-      return std::string(argv[++i]);
-    };
-    if (s == "--x") {
-      o.x_text = value("--x");
-      // "--x 24.3 m": a separate word that is a unit belongs to the number (its dimension is checked later)
-      if (i + 1 < argc && argv[i + 1][0] != '-') {
-        try {
-          units::parse_unit(argv[i + 1]);
-          o.x_text += std::string(" ") + argv[++i];
-        } catch (const units::UnitError&) {
-        }
-      }
-    } else if (s.rfind("--x=", 0) == 0) o.x_text = s.substr(4);
-    else if (s == "--f") o.f_text = value("--f");
-    else if (s.rfind("--f=", 0) == 0) o.f_text = s.substr(4);
-    else if (s == "--rail") o.rail_text = value("--rail");
-    else if (s.rfind("--rail=", 0) == 0) o.rail_text = s.substr(7);
-    else if (s == "-o" || s == "--output") o.output = value("-o");
-    else if (s == "--set") o.sets.push_back(value("--set"));
-    else if (s.rfind("--set=", 0) == 0) o.sets.push_back(s.substr(6));
-    else if (!s.empty() && s[0] == '-') throw InputError("unknown option " + s + "\n" + kUsage);
-    else if (o.case_path.empty()) o.case_path = s;
-    else throw InputError("unexpected argument " + s + "\n" + kUsage);
-  }
-  if (o.case_path.empty()) throw InputError(std::string("no CASE file given\n") + kUsage);
-  if (o.x_text.empty()) throw InputError(std::string("--x: the excitation point is required\n") + kUsage);
-  return o;
-}
-
 double phase_deg(std::complex<double> h) { return std::arg(h) * 180.0 / M_PI; }
 
-}  // namespace
-
-int cmd_receptance(int argc, char** argv) {
-  const Options o = parse(argc, argv);
+int cmd_receptance(const Options& o) {
   const double x = parse_x(o.x_text);
   const std::vector<double> f = parse_frequencies(o.f_text);
   const int rail = parse_rail(o.rail_text);
@@ -170,6 +128,45 @@ int cmd_receptance(int argc, char** argv) {
     std::cout << "Wrote " << o.output << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> join_receptance_x_unit(int argc, char** argv) {
+  std::vector<std::string> out(argv, argv + argc);
+  if (argc < 2 || out[1] != "receptance") return out;
+  for (std::size_t i = 2; i + 2 < out.size(); ++i) {
+    // "--x 24.3 m": a separate word that is a unit belongs to the number (its dimension is checked later)
+    if (out[i] != "--x" || out[i + 2].empty() || out[i + 2][0] == '-') continue;
+    try {
+      units::parse_unit(out[i + 2]);
+    } catch (const units::UnitError&) {
+      continue;
+    }
+    out[i + 1] += " " + out[i + 2];
+    out.erase(out.begin() + static_cast<std::ptrdiff_t>(i + 2));
+  }
+  return out;
+}
+
+Command add_receptance_command(CLI::App& program) {
+  auto o = std::make_shared<Options>();
+  CLI::App* sub = program.add_subcommand("receptance", "the point receptance of the linearised track (no vehicle)");
+  add_case_argument(sub, o->case_path);
+  sub->add_option("--x", o->x_text, "the excitation point on the rail, with its unit (\"24.3 m\" or 24.3 m)")
+      ->required()
+      ->type_name("X");
+  sub->add_option("--rail", o->rail_text, "0 (left), 1 (right) or both (in phase)")
+      ->type_name("0|1|both")
+      ->capture_default_str();
+  sub->add_option("--f", o->f_text,
+                  "frequencies from F0 to F1 in steps of DF, in Hz (units allowed, e.g. \"20:2 kHz:1\")")
+      ->type_name("F0:F1:DF")
+      ->capture_default_str();
+  sub->add_option("-o,--output", o->output, "also write the receptance to this HDF5 file")->type_name("OUT.h5");
+  add_set_option(sub, o->sets);
+  add_common_flags(sub);
+  return {sub, [o] { return cmd_receptance(*o); }};
 }
 
 }  // namespace trackdyn::app

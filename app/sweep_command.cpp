@@ -1,5 +1,5 @@
-// `trackdyn sweep CASE [-o DIR] [--jobs N]` (SPEC §5): every case of [sweep], each as a child `trackdyn run`,
-// then DIR/summary.h5 and DIR/summary.csv. Under `mpirun -n R` rank r runs the cases i with i % R == r, the ranks
+// `trackdyn sweep CASE [-o DIR] [--jobs N] [--set KEY=VALUE ...] [--list]` (docs/cli.md): every case of [sweep],
+// each as a child `trackdyn run`, then DIR/summary.h5 and DIR/summary.csv. Under `mpirun -n R` rank r runs the cases i with i % R == r, the ranks
 // meet, and rank 0 writes the summary.
 //
 // MPI is initialised only when the process was started by an MPI launcher (OMPI_COMM_WORLD_SIZE, PMI_SIZE or
@@ -10,6 +10,9 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <map>
+#include <memory>
+#include <streambuf>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,12 +24,13 @@
 #include <mpi.h>
 #endif
 
-#include "commands.hpp"
+#include "cli.hpp"
 #include "exit_status.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/sweep.hpp"
 #include "trackdyn/core/sweep_runner.hpp"
+#include "trackdyn/core/simulation.hpp"
 #include "trackdyn/core/sweep_summary.hpp"
 
 namespace trackdyn::app {
@@ -37,47 +41,103 @@ using namespace trackdyn::core;
 std::atomic<int> g_sweep_stop{0};
 extern "C" void on_sweep_signal(int sig) { g_sweep_stop.store(sig); }
 
-constexpr const char* kSweepUsage = "usage: trackdyn sweep CASE [-o DIR] [--jobs N]";
-
 struct SweepArgs {
-  std::string case_path, dir;
-  int jobs = 0;  ///< 0 = the default
+  std::string case_path, dir, jobs_text;
+  std::vector<std::string> sets;
+  bool list = false;
 };
 
 int parse_jobs(const std::string& text) {
+  if (text.empty()) return 0;  // the default
   char* end = nullptr;
   const long n = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || n < 1 || n > 4096)
-    throw InputError("--jobs: expected a whole number >= 1, got '" + text + "'");
+  if (*end != '\0' || n < 1 || n > 4096) throw InputError("--jobs: expected a whole number >= 1, got '" + text + "'");
   return static_cast<int>(n);
 }
 
-SweepArgs parse(int argc, char** argv) {
-  SweepArgs a;
-  for (int i = 0; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&](const char* flag) {
-      if (i + 1 >= argc) throw InputError(std::string(flag) + ": expected a value\n" + kSweepUsage);
-      return std::string(argv[++i]);
-    };
-    if (s == "-o" || s == "--output") a.dir = value("-o");
-    else if (s == "--jobs" || s == "-j") a.jobs = parse_jobs(value("--jobs"));
-    else if (s.rfind("--jobs=", 0) == 0) a.jobs = parse_jobs(s.substr(7));
-    else if (!s.empty() && s[0] == '-') throw InputError("unknown option " + s + "\n" + kSweepUsage);
-    else if (a.case_path.empty()) a.case_path = s;
-    else throw InputError("unexpected argument " + s + "\n" + kSweepUsage);
-  }
-  if (a.case_path.empty()) throw InputError(std::string("no CASE file given\n") + kSweepUsage);
-  if (a.dir.empty()) {
-    std::string base = a.case_path;
-    const auto slash = base.find_last_of('/');
-    if (slash != std::string::npos) base = base.substr(slash + 1);
-    if (base.size() > 5 && base.compare(base.size() - 5, 5, ".toml") == 0) base.resize(base.size() - 5);
-    a.dir = base + "_sweep";
-  }
-  while (a.dir.size() > 1 && a.dir.back() == '/') a.dir.pop_back();
-  return a;
+std::string default_dir(const std::string& case_path) {
+  std::string base = case_path;
+  const auto slash = base.find_last_of('/');
+  if (slash != std::string::npos) base = base.substr(slash + 1);
+  if (base.size() > 5 && base.compare(base.size() - 5, 5, ".toml") == 0) base.resize(base.size() - 5);
+  return base + "_sweep";
 }
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1)
+    parts.push_back(key.substr(start, dot - start));
+  parts.push_back(key.substr(start));
+  return parts;
+}
+
+/// Whether two override keys touch the same value: one is the other or a table above it, piece by piece, where
+/// "*" (every section) matches any name.
+bool keys_overlap(const std::string& a, const std::string& b) {
+  const std::vector<std::string> pa = split_key(a), pb = split_key(b);
+  for (std::size_t i = 0; i < std::min(pa.size(), pb.size()); ++i)
+    if (pa[i] != pb[i] && pa[i] != "*" && pb[i] != "*") return false;
+  return true;
+}
+
+std::string key_of(const std::string& assignment) { return assignment.substr(0, assignment.find('=')); }
+
+/// The precedence rule of --set on a sweep: a --set key may not touch a grid key or a key a variant sets (the
+/// same key, a table above it or below it); such a pair is an input error, because either order would silently
+/// drop one of the two values the user wrote. Every other --set applies to every case, before the case's own
+/// overrides, and so is part of each case's resolved case and case_hash.
+void check_set_conflicts(const std::vector<std::string>& sets, const SweepSettings& sweep) {
+  std::string problems;
+  for (const std::string& s : sets) {
+    const std::string key = key_of(s);
+    if (key == "sweep" || key.rfind("sweep.", 0) == 0) continue;  // changes the sweep itself
+    for (const auto& [grid_key, values] : sweep.grid)
+      if (keys_overlap(key, grid_key))
+        problems += (problems.empty() ? "" : "\n") + std::string("--set ") + s + ": conflicts with the sweep's grid key " +
+                    grid_key + " (a --set may not touch a key the sweep varies; change the grid instead)";
+    for (const auto& v : sweep.variants)
+      for (const auto& [variant_key, value] : v.set)
+        if (keys_overlap(key, variant_key))
+          problems += (problems.empty() ? "" : "\n") + std::string("--set ") + s + ": conflicts with " + variant_key +
+                      " set by the variant '" + v.name + "' (a --set may not touch a key a variant sets)";
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
+/// With --quiet: passes the sweep's lines on except those of a case that completed or was reused.
+class QuietFilter : public std::streambuf {
+ public:
+  explicit QuietFilter(std::ostream& to) : to_(to) {}
+  ~QuietFilter() override { flush_line(); }
+  QuietFilter(const QuietFilter&) = delete;
+  QuietFilter& operator=(const QuietFilter&) = delete;
+
+ protected:
+  int overflow(int ch) override {
+    if (ch == traits_type::eof()) return 0;
+    line_.push_back(static_cast<char>(ch));
+    if (ch == '\n') flush_line();
+    return ch;
+  }
+  int sync() override {
+    to_.flush();
+    return 0;
+  }
+
+ private:
+  void flush_line() {
+    // A case line: "[i/n] NAME: STATUS..." (NAME has no blank or ':', core/sweep.hpp).
+    const std::size_t open = line_.find("] ");
+    const std::size_t colon = open == std::string::npos ? open : line_.find(": ", open);
+    const bool ok = colon != std::string::npos && (line_.compare(colon + 2, 8, "reused (") == 0 ||
+                                                   line_.compare(colon + 2, 10, "complete, ") == 0);
+    if (!ok) to_ << line_;
+    line_.clear();
+  }
+  std::ostream& to_;
+  std::string line_;
+};
 
 int env_int(const char* name, int fallback) {
   const char* v = std::getenv(name);
@@ -162,10 +222,62 @@ class World {
   int size_ = 1;
 };
 
+/// The cases with the --set overrides first (the conflict rule above makes the order immaterial for the keys
+/// the sweep varies).
+std::vector<SweepCase> sweep_cases(const SweepArgs& a, const Case& base) {
+  check_set_conflicts(a.sets, base.sweep);
+  std::vector<SweepCase> cases = expand_sweep(base.sweep);
+  for (SweepCase& c : cases) c.overrides.insert(c.overrides.begin(), a.sets.begin(), a.sets.end());
+  return cases;
+}
+
+std::string shown_overrides(const SweepCase& c, std::size_t skip) {
+  std::string out;
+  for (std::size_t i = skip; i < c.overrides.size(); ++i)
+    if (c.overrides[i] != kDropSweepOverride) out += (out.empty() ? "" : ", ") + c.overrides[i];
+  return out.empty() ? "(the case as written)" : out;
+}
+
+// --list: every case with its name, overrides and what a sweep into DIR would do with it; nothing is run or
+// written. Exit 1 when a case cannot be read or two cases are the same case (the sweep would refuse them too).
+int list(const SweepArgs& a, const std::vector<SweepCase>& cases) {
+  std::cout << "Sweep of " << a.case_path << ": " << cases.size() << " cases into " << a.dir << "/\n";
+  if (!a.sets.empty()) {
+    std::cout << "every case: --set";
+    for (const std::string& s : a.sets) std::cout << " " << s;
+    std::cout << "\n";
+  }
+  std::map<std::string, std::size_t> first;
+  int bad = 0;
+  for (const SweepCase& c : cases) {
+    std::string state;
+    try {
+      const std::string hash = case_hash(read_case(a.case_path, c.overrides));
+      const auto [it, inserted] = first.emplace(hash, c.index);
+      if (!inserted) {
+        state = "error: the same case as [" + std::to_string(it->second + 1) + "] (case_hash " + hash + ")";
+        ++bad;
+      } else {
+        state = reusable_case_file(case_file(a.dir, c), hash) ? "complete (reused)" : "to run";
+      }
+    } catch (const InputError& e) {
+      std::string msg = e.what();
+      state = "error: " + msg.substr(0, msg.find('\n'));
+      ++bad;
+    }
+    std::cout << "[" << c.index + 1 << "/" << cases.size() << "] " << c.name << ": " << state << "; "
+              << shown_overrides(c, a.sets.size()) << "\n";
+  }
+  return bad > 0 ? kExitInput : kExitSuccess;
+}
+
 int run(const SweepArgs& a, const World& world) {
   // Validates the case and every sweep value and variant once (read_case checks them all).
-  const Case base = read_case(a.case_path);
-  const std::vector<SweepCase> cases = expand_sweep(base.sweep);
+  const Case base = read_case(a.case_path, a.sets);
+  const std::vector<SweepCase> cases = sweep_cases(a, base);
+  if (a.list) return list(a, cases);
+  // The children's logs hold their result and errors, no progress (app/cli.hpp g_quiet).
+  ::setenv("TRACKDYN_QUIET", "1", 1);
 
   struct sigaction sa {};
   sa.sa_handler = on_sweep_signal;
@@ -180,15 +292,23 @@ int run(const SweepArgs& a, const World& world) {
   o.rank = world.rank();
   o.ranks = world.size();
   const int local_ranks = std::max(1, env_int("OMPI_COMM_WORLD_LOCAL_SIZE", world.size()));
-  o.jobs = a.jobs > 0 ? a.jobs : std::max(1, available_cpus() / local_ranks);
+  const int jobs = parse_jobs(a.jobs_text);
+  o.jobs = jobs > 0 ? jobs : std::max(1, available_cpus() / local_ranks);
   o.stop = &g_sweep_stop;
-  o.out = &std::cout;
-  o.progress_line = world.size() == 1 && isatty(STDERR_FILENO) != 0;
+  QuietFilter filter(std::cout);
+  std::ostream quiet_out(&filter);
+  o.out = g_quiet ? &quiet_out : &std::cout;
+  o.progress_line = !g_quiet && world.size() == 1 && isatty(STDERR_FILENO) != 0;
   if (world.size() > 1) o.label = "rank " + std::to_string(world.rank()) + ": ";
-  if (world.rank() == 0)
+  if (world.rank() == 0 && !g_quiet) {
     std::cout << "Sweep of " << a.case_path << ": " << cases.size() << " cases into " << a.dir << "/ ("
-              << world.size() << (world.size() == 1 ? " process, " : " ranks, ") << o.jobs
-              << " jobs each)" << std::endl;
+              << world.size() << (world.size() == 1 ? " process, " : " ranks, ") << o.jobs << " jobs each)";
+    if (!a.sets.empty()) {
+      std::cout << "; every case with --set";
+      for (const std::string& s : a.sets) std::cout << " " << s;
+    }
+    std::cout << std::endl;
+  }
 
   std::vector<CaseOutcome> outcomes = run_sweep_cases(cases, o);
   int stop_signal = g_sweep_stop.load();
@@ -223,10 +343,10 @@ int run(const SweepArgs& a, const World& world) {
   return kExitSuccess;
 }
 
-}  // namespace
-
-int cmd_sweep(int argc, char** argv) {
-  const SweepArgs a = parse(argc, argv);
+int cmd_sweep(SweepArgs a) {
+  if (a.dir.empty()) a.dir = default_dir(a.case_path);
+  while (a.dir.size() > 1 && a.dir.back() == '/') a.dir.pop_back();
+  parse_jobs(a.jobs_text);  // a bad --jobs is an input error before anything else
   const World world;
   if (world.size() == 1) return run(a, world);
   // Several ranks: an error on one must end all of them (the others wait in a collective step).
@@ -235,6 +355,24 @@ int cmd_sweep(int argc, char** argv) {
   } catch (...) {
     world.abort(report_current_exception(" (rank " + std::to_string(world.rank()) + ")"));
   }
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& program) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* sub = program.add_subcommand(
+      "sweep", "every case of the case's [sweep] (grid x variants), each a `trackdyn run`, and their summary");
+  add_case_argument(sub, a->case_path);
+  sub->add_option("-o,--output", a->dir, "the output folder (default: CASE's name with _sweep, here)")
+      ->type_name("DIR");
+  sub->add_option("-j,--jobs", a->jobs_text, "cases at once (default: the processors this process may use)")
+      ->type_name("N");
+  sub->add_flag("--list", a->list,
+                "list the cases, their names, overrides and whether DIR already holds them; run nothing");
+  add_set_option(sub, a->sets);
+  add_common_flags(sub);
+  return {sub, [a] { return cmd_sweep(*a); }};
 }
 
 }  // namespace trackdyn::app

@@ -454,6 +454,11 @@ int available_cpus() {
   return n > 0 ? static_cast<int>(n) : 1;
 }
 
+bool reusable_case_file(const std::string& file, const std::string& hash) {
+  double wall = -1;
+  return reusable(file, hash, &wall);
+}
+
 std::string case_file(const std::string& dir, const SweepCase& c) { return dir + "/" + c.name + ".h5"; }
 
 std::vector<CaseOutcome> run_sweep_cases(const std::vector<SweepCase>& cases, const SweepRunOptions& options) {

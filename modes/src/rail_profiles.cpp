@@ -90,6 +90,13 @@ std::vector<std::string> rail_profile_names() {
   return names;
 }
 
+std::vector<std::string> rail_profile_aliases(const std::string& name) {
+  const RailProfile& p = rail_profile(name);
+  for (const Entry& e : table())
+    if (&e.profile == &p) return e.aliases;
+  return {};
+}
+
 BeamSection rail_section(const RailProfile& profile) {
   BeamSection s;
   s.area = profile.area;

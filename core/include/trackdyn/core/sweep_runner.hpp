@@ -55,6 +55,10 @@ int available_cpus();
 /// Path of a case's result file, DIR/NAME.h5 (and DIR/NAME.h5.part, DIR/NAME.log while it runs).
 std::string case_file(const std::string& dir, const SweepCase& c);
 
+/// Whether `file` is a complete run whose case_hash is `hash`, which a sweep reuses instead of running the case
+/// again (`trackdyn sweep --list` reports it).
+bool reusable_case_file(const std::string& file, const std::string& hash);
+
 /// Runs this rank's share of `cases` (resume, children, renames, signals as described above). Returns one outcome
 /// per case of `cases` (kNotRun for other ranks' cases and for those a stop left unstarted). Throws OutputError when
 /// the folder cannot be created or written, InputError when two cases resolve to the same case.

@@ -21,6 +21,9 @@ struct RailProfile {
 const RailProfile& rail_profile(const std::string& name);
 /// Canonical names of all profiles.
 std::vector<std::string> rail_profile_names();
+/// The names a case may give for the profile `name` (canonical or alias), normalised: lower case, without blanks,
+/// '-' or '_' (rail_profile() ignores case and those characters).
+std::vector<std::string> rail_profile_aliases(const std::string& name);
 /// A BeamSection of the profile with the material defaults E = 210 GPa, G = 81 GPa, rho = 7850 kg/m^3.
 BeamSection rail_section(const RailProfile& profile);
 
