@@ -81,6 +81,16 @@ bool keys_overlap(const std::string& a, const std::string& b) {
   return true;
 }
 
+/// An argument as a shell would need it: in single quotes when it holds anything but [A-Za-z0-9._=/:+,*-].
+std::string shell_word(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._=/:+,*-") ==
+                        std::string::npos)
+    return s;
+  std::string out = "'";
+  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 std::string key_of(const std::string& assignment) { return assignment.substr(0, assignment.find('=')); }
 
 /// The precedence rule of --set on a sweep: a --set key may not touch a grid key or a key a variant sets (the
@@ -235,7 +245,7 @@ std::string shown_overrides(const SweepCase& c, std::size_t skip) {
   std::string out;
   for (std::size_t i = skip; i < c.overrides.size(); ++i)
     if (c.overrides[i] != kDropSweepOverride) out += (out.empty() ? "" : ", ") + c.overrides[i];
-  return out.empty() ? "(the case as written)" : out;
+  return out.empty() ? "(no overrides of its own)" : out;
 }
 
 // --list: every case with its name, overrides and what a sweep into DIR would do with it; nothing is run or
@@ -244,7 +254,7 @@ int list(const SweepArgs& a, const std::vector<SweepCase>& cases) {
   std::cout << "Sweep of " << a.case_path << ": " << cases.size() << " cases into " << a.dir << "/\n";
   if (!a.sets.empty()) {
     std::cout << "every case: --set";
-    for (const std::string& s : a.sets) std::cout << " " << s;
+    for (const std::string& s : a.sets) std::cout << " " << shell_word(s);
     std::cout << "\n";
   }
   std::map<std::string, std::size_t> first;
@@ -305,7 +315,7 @@ int run(const SweepArgs& a, const World& world) {
               << world.size() << (world.size() == 1 ? " process, " : " ranks, ") << o.jobs << " jobs each)";
     if (!a.sets.empty()) {
       std::cout << "; every case with --set";
-      for (const std::string& s : a.sets) std::cout << " " << s;
+      for (const std::string& s : a.sets) std::cout << " " << shell_word(s);
     }
     std::cout << std::endl;
   }

@@ -376,8 +376,21 @@ AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Rhs& rhs,
 
 void progress_line(bool on, double frac, double elapsed) {
   if (!on) return;
+  // ETA = elapsed (1 - f) / f: the rate so far carried to the end.
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-  std::fprintf(stderr, "\r  %5.1f %%  elapsed %6.1f s  ETA %6.1f s ", 100.0 * frac, elapsed, eta);
+  if (isatty(fileno(stderr))) {  // one line, redrawn in place
+    std::fprintf(stderr, "\r  %5.1f %%  elapsed %6.1f s  ETA %6.1f s ", 100.0 * frac, elapsed, eta);
+    std::fflush(stderr);
+    return;
+  }
+  // Elsewhere (a log, a pipe) a line each time another tenth of the run is done: redrawn lines would fill a log
+  // with carriage returns. A fraction below the last one printed is the next run of this process.
+  static int last_tenth = 0;
+  const int tenth = static_cast<int>(std::floor(10.0 * frac + 1e-9));
+  if (tenth < last_tenth) last_tenth = 0;
+  if (tenth <= last_tenth) return;
+  last_tenth = tenth;
+  std::fprintf(stderr, "  %5.1f %%  elapsed %6.1f s  ETA %6.1f s\n", 100.0 * frac, elapsed, eta);
   std::fflush(stderr);
 }
 
@@ -428,7 +441,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   const int nw = m.num_wheelsets();
   Workspace ws(m);
   const Rhs rhs(m, ws);
-  const bool progress = options.progress && isatty(fileno(stderr));
+  const bool progress = options.progress;  // a live line on a terminal, else every tenth (progress_line)
 
   // Input the model reveals, checked before any file is written.
   require_stable_step(c, m);
@@ -565,7 +578,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     }
     throw;
   }
-  if (progress) std::fprintf(stderr, "\n");
+  if (progress && isatty(fileno(stderr))) std::fprintf(stderr, "\n");  // ends the live line
   RunSummary s = tracker.result();
   s.static_force = static_force;
   s.status = status;

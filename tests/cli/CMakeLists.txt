@@ -61,5 +61,57 @@ add_test(NAME bad_inputs_table COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/sc
          --trackdyn $<TARGET_FILE:trackdyn>)
 set_tests_properties(bad_inputs_table PROPERTIES PASS_REGULAR_EXPRESSION "\n[0-9]+ passed, 0 failed" TIMEOUT 120)
 
+# The command line on CLI11 (issue 20). Every command answers --help with exit 0 and its usage, and --version.
+foreach(cmd run check modes resolve sweep receptance keys profiles vehicles)
+  add_test(NAME cli_help_${cmd} COMMAND sh -c "\"$0\" $1 --help; echo \"exit status $?\"" ${td} ${cmd})
+  set_tests_properties(cli_help_${cmd} PROPERTIES PASS_REGULAR_EXPRESSION
+    "Usage: trackdyn ${cmd} \\[OPTIONS\\].*--version +print the version and exit.*Exit status: 0 success.*\nexit status 0\n$")
+endforeach()
+add_test(NAME cli_help COMMAND sh -c "\"$0\" --help; echo \"exit status $?\"" ${td})
+set_tests_properties(cli_help PROPERTIES PASS_REGULAR_EXPRESSION
+  "Usage: trackdyn \\[OPTIONS\\] \\[SUBCOMMAND\\].*\n  vehicles +the vehicle types.*\nexit status 0\n$")
+add_test(NAME cli_version_command COMMAND sh -c "\"$0\" sweep --version; echo \"exit status $?\"" ${td})
+set_tests_properties(cli_version_command PROPERTIES PASS_REGULAR_EXPRESSION
+  "^trackdyn [0-9]+\\.[0-9]+\\.[0-9]+ \\([^)]+\\)\nexit status 0\n$")
+# A usage error is an input error (exit 1) with one line saying what and where to look, not the help text.
+add_test(NAME cli_usage_error COMMAND sh -c "\"$0\" run \"$1\" --speed 3 2>&1; echo \"exit status $?\""
+         ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml)
+set_tests_properties(cli_usage_error PROPERTIES
+  PASS_REGULAR_EXPRESSION "^trackdyn: input error:\n[^\n]*--speed[^\n]* \\(see 'trackdyn run --help'\\)\nexit status 1\n$"
+  FAIL_REGULAR_EXPRESSION "Usage:")
+add_test(NAME cli_usage_missing_case COMMAND sh -c "\"$0\" check 2>&1; echo \"exit status $?\"" ${td})
+set_tests_properties(cli_usage_missing_case PROPERTIES PASS_REGULAR_EXPRESSION
+  "^trackdyn: input error:\nCASE is required \\(see 'trackdyn check --help'\\)\nexit status 1\n$")
+# `profiles`: every profile with its section values and the names a case may also use.
+add_test(NAME cli_profiles COMMAND ${td} profiles)
+set_tests_properties(cli_profiles PROPERTIES PASS_REGULAR_EXPRESSION
+  "\n60E1 +76\\.70 +3038\\.3 +60\\.21 +0\\.40 +300 +uic60, uic60e1\n.*\nU33 +58\\.94 +1642\\.0 +46\\.27 +0\\.40 +300 +46e2\nEvery profile is steel: E = 210 GPa")
+# `vehicles`: the types and the bundled files; `vehicles NAME` prints the bundled file as it is in cases/vehicles/.
+add_test(NAME cli_vehicles COMMAND ${td} vehicles)
+set_tests_properties(cli_vehicles PROPERTIES PASS_REGULAR_EXPRESSION
+  "\n  car +a car body on two bogies.*\n  passenger_car \\(cases/vehicles/passenger_car.toml\\): type = car, name = \"passenger-car\"\n.*\n    carbody: mass = '40 t'")
+add_test(NAME cli_vehicles_file COMMAND sh -c "\"$0\" vehicles passenger_car | cmp - \"$1\" && echo same"
+         ${td} ${PROJECT_SOURCE_DIR}/cases/vehicles/passenger_car.toml)
+set_tests_properties(cli_vehicles_file PROPERTIES PASS_REGULAR_EXPRESSION "^same\n$")
+add_test(NAME cli_vehicles_unknown COMMAND sh -c "\"$0\" vehicles nope 2>&1; echo \"exit status $?\"" ${td})
+set_tests_properties(cli_vehicles_unknown PROPERTIES PASS_REGULAR_EXPRESSION
+  "no bundled vehicle 'nope'; bundled: passenger_car\nexit status 1\n$")
+# `resolve` prints the resolved case with --set applied; resolving that output again gives the same text.
+add_test(NAME cli_resolve COMMAND sh -c
+         "\"$0\" resolve \"$1\" --set 'simulation.end=40 m' > \"$2\" && grep -c \"^end = '40 m'$\" \"$2\" && \"$0\" resolve \"$2\" | cmp - \"$2\" && echo fixpoint"
+         ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml ${CMAKE_CURRENT_BINARY_DIR}/resolved.toml)
+set_tests_properties(cli_resolve PROPERTIES PASS_REGULAR_EXPRESSION "^1\nfixpoint\n$")
+# sweep --set (its conflict rule and case_hash), sweep --list, sweep --quiet; run's progress and "writing" lines;
+# the JSON outputs.
+foreach(t sweep_set run_progress json_output)
+  add_test(NAME cli_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${td} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_${t} PROPERTIES TIMEOUT 120)
+endforeach()
+# docs/cli.md has a section for every command and names every option the program's --help lists.
+add_test(NAME docs_cli_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_doc_current.py ${td}
+                                       ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_cli_current PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1" PASS_REGULAR_EXPRESSION
+  "^9 commands checked\n$")
+
 get_property(cli_tests DIRECTORY PROPERTY TESTS)
 trackdyn_label(fast ${cli_tests})
