@@ -285,7 +285,7 @@ int run(const SweepArgs& a, const World& world) {
   // Validates the case and every sweep value and variant once (read_case checks them all).
   const Case base = read_case(a.case_path, a.sets);
   const std::vector<SweepCase> cases = sweep_cases(a, base);
-  if (a.list) return list(a, cases);
+  if (a.list) return world.rank() == 0 ? list(a, cases) : kExitSuccess;
   // The children's logs hold their result and errors, no progress (app/cli.hpp g_quiet).
   ::setenv("TRACKDYN_QUIET", "1", 1);
 

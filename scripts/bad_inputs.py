@@ -10,6 +10,7 @@ it the table is rewritten. Each run has a 60 s limit: a hang is a failure too.
 import argparse
 import os
 import pathlib
+import re
 import subprocess
 import sys
 import tempfile
@@ -46,6 +47,9 @@ ROWS = [
     ("file", "a missing case file", ["check", "{tmp}/does_not_exist.toml"], 1),
     ("output", "-o in a folder that does not exist", ["run", BASE, "--set", "simulation.end=28 m", "-o", "{tmp}/no/such/dir/r.h5"], 3),
     ("command", "unknown command", ["simulate", BASE], 1),
+    ("command", "unknown option", ["run", BASE, "--speed", "100 km/h"], 1),
+    ("command", "option without its value", ["run", BASE, "-o"], 1),
+    ("command", "--set of a key the sweep's grid varies", ["sweep", BASE, "--set", "simulation.speed=100 km/h", "-o", "{tmp}/sw"], 1),
     ("command", "receptance point off the rail", ["receptance", BASE, "--x", "500 m", "--f", "50:60:10"], 1),
     ("command", "receptance point without a unit", ["receptance", BASE, "--x", "24.3", "--f", "50:60:10"], 1),
 ]
@@ -82,7 +86,9 @@ def main():
                 code, err = p.returncode, p.stderr
             except subprocess.TimeoutExpired:
                 code, err = "timeout", "(no answer within 60 s)"
-            msg = [l for l in err.splitlines() if l.strip() and not l.startswith("trackdyn: input error")]
+            # The message, not run's "writing ..." and progress lines (docs/cli.md) before it.
+            msg = [l for l in err.splitlines() if l.strip() and not l.startswith("trackdyn: input error")
+                   and not l.startswith("run: writing ") and not re.match(r"^ +[0-9.]+ %  elapsed", l)]
             first = (msg[0] if msg else "").replace(tmp, "TMP").replace(str(ROOT) + "/", "")
             shown = " ".join(a if " " not in a else f"'{a}'" for a in argv).replace("{tmp}", "TMP")
             lines.append(f"| {cls} | {what} | `trackdyn {shown}` | {code} | `{first.replace('|', '/')}` |")
