@@ -78,7 +78,7 @@ int cmd_profiles(bool as_json) {
                               {"youngs_modulus_pa", core::kSteelYoungsModulus},
                               {"shear_modulus_pa", core::kSteelShearModulus},
                               {"density_kg_per_m3", steel.density}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << "Every profile is steel: E = " << core::kSteelYoungsModulus / 1e9 << " GPa, G = " << core::kSteelShearModulus / 1e9

@@ -99,7 +99,7 @@ int cmd_modes(const CaseArgs& a) {
                       {"length_m", b.info.rail_length},
                       {"frequencies", rail_f}}},
                     {"sleepers", sleepers}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
     return 0;
   }
   std::cout << "Rail (" << c.rail.profile << ", "
@@ -327,14 +327,14 @@ int cmd_check(const CaseArgs& a) {
   } catch (const InputError& e) {
     if (a.json) {
       j["errors"] = json::array({e.what()});
-      std::cout << j.dump(2) << "\n";
+      std::cout << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
     }
     std::cout.flush();
     throw;
   }
   if (a.json) {
     j["errors"] = json::array();
-    std::cout << j.dump(2) << "\n";
+    std::cout << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
   }
   return 0;
 }
