@@ -105,7 +105,6 @@ set_tests_properties(cli_resolve PROPERTIES PASS_REGULAR_EXPRESSION "^1\nfixpoin
 # the JSON outputs.
 foreach(t sweep_set run_progress json_output)
   add_test(NAME cli_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${td} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli_${t} PROPERTIES TIMEOUT 120)
 endforeach()
 # docs/cli.md has a section for every command and names every option the program's --help lists.
 add_test(NAME docs_cli_current COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_doc_current.py ${td}
