@@ -450,6 +450,9 @@ int run_program(int argc, char** argv) {
   commands.push_back(app::add_profiles_command(program));
   commands.push_back(app::add_vehicles_command(program));
   program.require_subcommand(0, 1);
+  // Unknown words are collected and reported below in the order given (CLI11's own message lists them reversed).
+  program.allow_extras();
+  for (const Command& c : commands) c.app->allow_extras();
 
   // A first word that is no command and no option: say so, rather than CLI11's "not expected".
   if (argc > 1 && argv[1][0] != '-') {
@@ -474,8 +477,16 @@ int run_program(int argc, char** argv) {
       if (c.app->parsed()) where += " " + c.app->get_name();
     throw InputError(std::string(e.what()) + " (see '" + where + " --help')");
   }
-  for (const Command& c : commands)
-    if (c.app->parsed()) return c.run();
+  if (!program.remaining().empty())  // before the command's name ("trackdyn --bogus run ...")
+    throw InputError("unknown option " + program.remaining().front() + " (see 'trackdyn --help')");
+  for (const Command& c : commands) {
+    if (!c.app->parsed()) continue;
+    const std::vector<std::string> extra = c.app->remaining();
+    if (!extra.empty())
+      throw InputError((extra.front()[0] == '-' ? "unknown option " : "unexpected argument ") + extra.front() +
+                       " (see 'trackdyn " + c.app->get_name() + " --help')");
+    return c.run();
+  }
   throw InputError("no command given (see 'trackdyn --help')");
 }
 

@@ -77,7 +77,7 @@ set_tests_properties(cli_version_command PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_usage_error COMMAND sh -c "\"$0\" run \"$1\" --speed 3 2>&1; echo \"exit status $?\""
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml)
 set_tests_properties(cli_usage_error PROPERTIES
-  PASS_REGULAR_EXPRESSION "^trackdyn: input error:\n[^\n]*--speed[^\n]* \\(see 'trackdyn run --help'\\)\nexit status 1\n$"
+  PASS_REGULAR_EXPRESSION "^trackdyn: input error:\nunknown option --speed \\(see 'trackdyn run --help'\\)\nexit status 1\n$"
   FAIL_REGULAR_EXPRESSION "Usage:")
 add_test(NAME cli_usage_missing_case COMMAND sh -c "\"$0\" check 2>&1; echo \"exit status $?\"" ${td})
 set_tests_properties(cli_usage_missing_case PROPERTIES PASS_REGULAR_EXPRESSION
