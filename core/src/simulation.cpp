@@ -374,8 +374,21 @@ AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Scenario&
 
 void progress_line(bool on, double frac, double elapsed) {
   if (!on) return;
+  // ETA = elapsed (1 - f) / f: the rate so far carried to the end.
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-  std::fprintf(stderr, "\r  %5.1f %%  elapsed %6.1f s  ETA %6.1f s ", 100.0 * frac, elapsed, eta);
+  if (isatty(fileno(stderr))) {  // one line, redrawn in place
+    std::fprintf(stderr, "\r  %5.1f %%  elapsed %6.1f s  ETA %6.1f s ", 100.0 * frac, elapsed, eta);
+    std::fflush(stderr);
+    return;
+  }
+  // Elsewhere (a log, a pipe) a line each time another tenth of the run is done: redrawn lines would fill a log
+  // with carriage returns. A fraction below the last one printed is the next run of this process.
+  static int last_tenth = 0;
+  const int tenth = static_cast<int>(std::floor(10.0 * frac + 1e-9));
+  if (tenth < last_tenth) last_tenth = 0;
+  if (tenth <= last_tenth) return;
+  last_tenth = tenth;
+  std::fprintf(stderr, "  %5.1f %%  elapsed %6.1f s  ETA %6.1f s\n", 100.0 * frac, elapsed, eta);
   std::fflush(stderr);
 }
 
@@ -426,7 +439,7 @@ struct Run {
   Run(const Case& run_case, const RunOptions& run_options, const BuiltModel& built,
       std::chrono::steady_clock::time_point start)
       : c(run_case), options(run_options), m(built.model), info(built.info), scenario(built.scenario), ws(m),
-        rhs(m, scenario, ws), wall0(start), progress(run_options.progress && isatty(fileno(stderr))),
+        rhs(m, scenario, ws), wall0(start), progress(run_options.progress),
         x(State::Zero(m.layout.size())), dxdt(m.layout.size()) {}
   Run(const Run&) = delete;  // rhs refers to this run's scenario and workspace
   Run& operator=(const Run&) = delete;
@@ -442,7 +455,7 @@ struct Run {
   Workspace ws;
   const Rhs rhs;
   std::chrono::steady_clock::time_point wall0;
-  bool progress;                     ///< a progress line on stderr (asked for, and stderr is a terminal)
+  bool progress;                     ///< a progress line on stderr: live on a terminal, else every tenth
   State x, dxdt;                     ///< the state and its rate; ws holds the forces at (x, t)
   State x_static;                    ///< the static state at the start
   std::vector<double> static_force;  ///< contact forces in that state [N] (2 w + r)
@@ -651,7 +664,7 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
     close_failed(h5.get());
     throw;
   }
-  if (run.progress) std::fprintf(stderr, "\n");
+  if (run.progress && isatty(fileno(stderr))) std::fprintf(stderr, "\n");  // ends the live line
   return write_results(run, tracker, h5.get());
 }
 
