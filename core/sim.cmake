@@ -16,6 +16,7 @@ add_library(trackdyn_core
   src/simulation.cpp
   src/stability.cpp
   src/receptance.cpp
+  src/receptance_dense.cpp
 )
 target_include_directories(trackdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackdyn_core

@@ -413,6 +413,12 @@ struct Problems {
   }
 };
 
+/// Every element checks its own parameters (element.hpp): the laws' rules, once, whatever the reader checked.
+void validate_elements(const Model& m, Problems& problem) {
+  for (const auto& e : m.elements)
+    for (const std::string& p : e->validate(m)) problem(e->name(), p);
+}
+
 /// Sizes first: a case that cannot fit the machine is refused before anything large is allocated.
 void check_sizes(const Case& c, ModelInfo& info, Problems& problem) {
   info.size = estimate_size(c);
@@ -846,6 +852,7 @@ BuiltModel build_model(const Case& c) {
   build_irregularities(c, m);
   build_wheel_defects(c, info, m, problem);
   place_probes(c, m, info);
+  validate_elements(m, problem);
   problem.throw_if_any();
   m.layout = StateLayout(m.rail.size(), counts.modes, counts.nodes, m.vehicle->num_dofs());
   solve_voids(voids, out.scenario, m, info);

@@ -93,8 +93,10 @@ PointReceptance::PointReceptance(const Model& m, const Scenario& scenario, doubl
   cross_.resize(ns);
   for (int j = 0; j < ns; ++j) cross_[j] = m.rail.cross_flexibility(m.sleepers[j].x - x);
 
-  std::vector<double> tangent;
-  const std::vector<std::vector<bool>> closed = self_weight_contact(m, scenario, &solved_static_, &tangent);
+  lin_.closed = self_weight_contact(m, scenario, &solved_static_, &lin_.pad_tangent);
+  for (const auto& e : m.elements) structured_ = structured_ && e->in_structured_receptance();
+  const std::vector<std::vector<bool>>& closed = lin_.closed;
+  const std::vector<double>& tangent = lin_.pad_tangent;
   sleepers_.resize(static_cast<std::size_t>(ns));
   for (int j = 0; j < ns; ++j) {
     Sleeper& s = sleepers_[j];
@@ -127,6 +129,7 @@ PointReceptance::PointReceptance(const Model& m, const Scenario& scenario, doubl
 std::complex<double> PointReceptance::operator()(double frequency) const {
   if (!(frequency > 0.0) || !std::isfinite(frequency))
     throw InputError("receptance: frequency " + units::format_number(frequency) + " Hz: expected > 0");
+  if (!structured_) return assembled(frequency);
   const double w = 2.0 * M_PI * frequency;
   const double w2 = w * w;
   const RailModel& rail = m_.rail;

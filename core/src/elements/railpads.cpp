@@ -94,6 +94,8 @@ class Railpads final : public Element {
     return p;
   }
 
+  bool in_structured_receptance() const override { return true; }
+
   std::vector<std::string> validate(const Model& m) const override {
     std::vector<std::string> out;
     for (int i = 0; i < m.num_sleepers(); ++i)

@@ -108,6 +108,8 @@ class SupportStacks final : public Element {
         if (site.node[b] >= 0) scale[m.layout.nodes() + site.node[b]] = site.bed[b].c_usp + site.bed[b].c_ballast;
   }
 
+  bool in_structured_receptance() const override { return true; }
+
   std::vector<std::string> validate(const Model& m) const override {
     std::vector<std::string> out;
     for (int i = 0; i < m.num_sleepers(); ++i)

@@ -133,6 +133,8 @@ class WheelRailContacts final : public Element {
     return 0.0;
   }
 
+  bool in_structured_receptance() const override { return true; }
+
   std::vector<std::string> validate(const Model& m) const override {
     std::vector<std::string> out;
     for (std::size_t k = 0; k < m.contact.size(); ++k)

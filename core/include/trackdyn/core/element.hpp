@@ -111,6 +111,9 @@ class Element {
   /// For an element with internal first-order states: writes, for each of them, the factor that turns its rate
   /// into a force [N] (static solver). Nothing without internal states.
   virtual void residual_scales(const Model& /*m*/, Eigen::VectorXd& /*scale*/) const {}
+  /// The receptance's structured solve (receptance.hpp) knows this element's equations; any other element makes
+  /// it use the general assembled solve, which only needs add_dynamic_stiffness.
+  virtual bool in_structured_receptance() const { return false; }
   /// Every problem with its parameters, each "what: expected ..., got ...".
   virtual std::vector<std::string> validate(const Model& m) const = 0;
 };

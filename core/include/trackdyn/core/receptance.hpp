@@ -21,6 +21,10 @@
 // G = Φ D⁻¹ Φᵀ (ns x ns, the same for both rails) turns the rail equations into (I + Ĝ Z) u = a g − Ĝ Y ρ for the
 // 2 ns rail-seat displacements (the Woodbury identity). Cost per frequency: O(ns² n_r + ns³).
 //
+// Any element other than the built-in pads, support stacks and contacts (Element::in_structured_receptance) makes
+// the receptance use the general assembled solve instead (PointReceptance::assembled, receptance_dense.cpp): every
+// substructure's and element's complex stiffness in the modal coordinates, one dense solve per frequency.
+//
 // Linearisation (SPEC §3 "Support stack"): a tensionless ballast under compression and a bilateral one are
 // linear; a bed point whose ballast is open in the self-weight state (a void: gap above the sleeper's sag) has no
 // ballast stiffness. The self-weight state is solved (static_solver.hpp, the track alone) only when it matters: a
@@ -29,6 +33,7 @@
 #include <complex>
 #include <vector>
 
+#include "trackdyn/core/element.hpp"
 #include "trackdyn/core/model.hpp"
 #include "trackdyn/core/scenario.hpp"
 
@@ -49,6 +54,11 @@ class PointReceptance {
 
   /// H at frequency f [Hz], > 0 (the rigid rail modes make f = 0 singular) [m/N].
   std::complex<double> operator()(double frequency) const;
+  /// H at frequency f [Hz] by the general assembled solve (receptance_dense.cpp): every substructure's and
+  /// element's dynamic stiffness in the track's modal coordinates, one dense complex solve. operator() uses it when
+  /// the model holds an element the structured solve does not know (Element::in_structured_receptance); a test
+  /// compares the two on the built-in elements.
+  std::complex<double> assembled(double frequency) const;
   /// H at every frequency of f [Hz].
   std::vector<std::complex<double>> sweep(const std::vector<double>& frequency) const;
 
@@ -66,6 +76,8 @@ class PointReceptance {
     std::vector<Eigen::MatrixXd> group_bed;
   };
   const Model& m_;
+  Linearisation lin_;          ///< the self-weight state's closed bed points and pad tangents
+  bool structured_ = true;     ///< every element is one the structured solve knows
   double x_ = 0;
   int rail_ = kBothRails;
   double a_[2] = {1.0, 1.0};   ///< force amplitude on each rail [-]

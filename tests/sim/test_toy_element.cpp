@@ -1,0 +1,186 @@
+// An element added in one file (issue 10): a linear spring-damper between a rail point and a sleeper, defined here
+// against element.hpp alone and appended to Model::elements. The static solve, the right-hand side, the receptance
+// and the energy balance must all see it. The independent check: placed at a rail seat, in parallel with that seat's
+// pad, two such springs (one per rail) are the same track as one whose pad at that sleeper is stiffer by exactly the
+// spring's share, k'/(1 + k' r0) = k/(1 + k r0) + k_t (the pad sits in series with the rail's residual flexibility
+// r0, the toy spring on the modal displacement alone).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "approx.hpp"
+#include "sim_support.hpp"
+#include "trackdyn/core/element.hpp"
+#include "trackdyn/core/model_builder.hpp"
+#include "trackdyn/core/receptance.hpp"
+#include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/static_solver.hpp"
+#include "trackdyn/core/stability.hpp"
+
+namespace {
+
+namespace core = trackdyn::core;
+using trackdyn::test::WithinRel;
+
+/// F = k chi + c chi_dot, chi = u_a − u_b (compression positive: a is pushed up, b down).
+class ToySpring final : public core::Element {
+ public:
+  ToySpring(core::ModalPoint a, core::ModalPoint b, double k, double c)
+      : a_(std::move(a)), b_(std::move(b)), k_(k), c_(c) {}
+  std::string name() const override { return "toy spring"; }
+  void add_forces(const core::Model&, const core::Scenario&, const core::State& x, double, core::Workspace& ws,
+                  core::State&) const override {
+    const double f = k_ * (a_.displacement(x) - b_.displacement(x)) + c_ * (a_.velocity(x) - b_.velocity(x));
+    a_.add_force(-f, ws.force);
+    b_.add_force(f, ws.force);
+  }
+  core::StiffestRate stiffest_rate(const core::Model&, const core::Scenario&) const override {
+    return {std::sqrt(k_ * (a_.phi.squaredNorm() + b_.phi.squaredNorm())), "toy spring"};
+  }
+  void add_dynamic_stiffness(const core::Model&, double omega, const core::Linearisation&,
+                             core::DynamicStiffness& k) const override {
+    k.add_spring(a_, b_, {k_, omega * c_});
+  }
+  double stored_energy(const core::Model&, const core::Scenario&, const core::Workspace&,
+                       const core::State& x) const override {
+    const double chi = a_.displacement(x) - b_.displacement(x);
+    return 0.5 * k_ * chi * chi;
+  }
+  double dissipated_power(const core::Model&, const core::Scenario&, const core::Workspace&,
+                          const core::State& x) const override {
+    const double rate = a_.velocity(x) - b_.velocity(x);
+    return c_ * rate * rate;
+  }
+  std::vector<std::string> validate(const core::Model&) const override {
+    if (k_ > 0.0 && c_ >= 0.0) return {};
+    return {"stiffness: expected > 0 N/m and damping >= 0 N s/m"};
+  }
+
+ private:
+  core::ModalPoint a_, b_;
+  double k_, c_;
+};
+
+constexpr int kSleeper = 7;          // where the springs sit (0-based), mid-track
+constexpr double kToyK = 40e6;       // [N/m] per rail seat
+constexpr double kToyC = 5e3;        // [N s/m] per rail seat
+constexpr double kPadK = 150e6;      // the case's pads [N/m]
+constexpr double kPadC = 20e3;       // [N s/m]
+
+std::string track_text() {
+  std::ostringstream s;
+  s << "title = \"toy\"\n[simulation]\nspeed = \"100 km/h\"\ngravity = true\n"
+    << trackdyn::test::kRailTable << "damping_ratio = 0.01\nmax_frequency = \"2 kHz\"\n"
+    << "[sleeper]\nmodel = \"rigid\"\nmass = \"270 kg\"\nsupport = \"rail-seats\"\n"
+    << "[track]\nend_clearance = \"1 m\"\noverhang = \"0.3 m\"\n"
+    << "[[section]]\nname = \"a\"\nsleepers = 15\nspacing = \"0.6 m\"\n"
+    << "pad = { stiffness = \"" << kPadK << " N/m\", damping = \"" << kPadC << " N s/m\" }\n"
+    << "ballast = { stiffness = \"100 MN/m\", damping = \"60 kN s/m\" }\n"
+    << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"1.8 t\", radius = \"0.46 m\" }\n";
+  return s.str();
+}
+
+/// The track alone with the toy springs at sleeper kSleeper (rail r to seat r), and the equivalent track whose pad
+/// at that sleeper carries them.
+struct Pair {
+  core::Model toy, equivalent;
+  core::Scenario scenario;
+};
+
+Pair make_pair() {
+  const core::BuiltModel b = trackdyn::test::build(track_text(), "toy");
+  Pair p{core::track_alone(b.model), core::track_alone(b.model), b.scenario};
+  core::Model& m = p.toy;
+  const core::SleeperType& type = m.sleeper_types[m.sleepers[kSleeper].type];
+  for (int r = 0; r < 2; ++r)
+    m.elements.push_back(std::make_shared<ToySpring>(core::rail_point(m, r, m.sleepers[kSleeper].x),
+                                                     core::sleeper_point(m, kSleeper, type.seat.row(r).transpose()),
+                                                     kToyK, kToyC));
+  // k'/(1 + k' r0) = k_e + k_t  =>  k' = K / (1 − K r0), K = k_e + k_t; the dampers add directly
+  const double r0 = m.rail.residual_flexibility;
+  const double big_k = kPadK / (1.0 + kPadK * r0) + kToyK;
+  trackdyn::contact::Railpad& pad = p.equivalent.sleepers[kSleeper].pad;
+  pad.stiffness = big_k / (1.0 - big_k * r0);
+  pad.damping = kPadC + kToyC;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("A toy element in one file: static solve, RHS, receptance and energy all see it", "[verification]") {
+  Pair p = make_pair();
+  REQUIRE(p.toy.elements.size() == p.equivalent.elements.size() + 2);
+  for (const auto& e : p.toy.elements) CHECK(e->validate(p.toy).empty());
+
+  // Static solve (through the right-hand side): the same self-weight state as the equivalent track, and not the
+  // state without the springs.
+  core::Workspace ws_t(p.toy), ws_e(p.equivalent);
+  core::State xt = core::State::Zero(p.toy.layout.size()), xe = xt;
+  core::solve_static(p.toy, p.scenario, ws_t, xt, 0.0);
+  core::solve_static(p.equivalent, p.scenario, ws_e, xe, 0.0);
+  const double scale = xe.cwiseAbs().maxCoeff();
+  // Both Newton solves stop at 1e-9 of the weight; the states then agree to about that relative size.
+  CHECK((xt - xe).cwiseAbs().maxCoeff() <= 1e-7 * scale);
+  const core::Model plain = core::track_alone(trackdyn::test::build(track_text(), "toy").model);
+  core::Workspace ws_p(plain);
+  core::State xp = core::State::Zero(plain.layout.size());
+  core::solve_static(plain, p.scenario, ws_p, xp, 0.0);
+  CHECK((xp - xe).cwiseAbs().maxCoeff() > 1e-4 * scale);  // the springs matter
+
+  // RHS at an arbitrary moving state: identical rates (the linear network is the same).
+  core::State x = xe;
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += 1e-5 * std::sin(0.37 * static_cast<double>(i) + 1.0);
+  core::State dt(x.size()), de(x.size());
+  core::Rhs(p.toy, p.scenario, ws_t)(x, dt, 0.0);
+  core::Rhs(p.equivalent, p.scenario, ws_e)(x, de, 0.0);
+  CHECK((dt - de).cwiseAbs().maxCoeff() <= 1e-9 * de.cwiseAbs().maxCoeff());
+
+  // Energy and dissipated power: the same stored energy and the same damper power at that state.
+  CHECK_THAT(core::mechanical_energy(p.toy, p.scenario, ws_t, x),
+             WithinRel(core::mechanical_energy(p.equivalent, p.scenario, ws_e, x), 1e-10));
+  CHECK_THAT(core::dissipated_power(p.toy, p.scenario, ws_t, x),
+             WithinRel(core::dissipated_power(p.equivalent, p.scenario, ws_e, x), 1e-10));
+
+  // The stability estimate sees it (it is not stiffer than the pads here, so it only has to be counted).
+  CHECK(core::estimate_stability(p.toy, p.scenario, 1e-5).rho >= p.toy.elements.back()->stiffest_rate(p.toy, p.scenario).rho);
+
+  // Receptance: the toy model takes the assembled solve, the equivalent one the structured solve. Excited two
+  // sleepers away, beyond the residual kernel's reach of the toy's seat (the toy spring has no cross terms).
+  const double x_exc = p.toy.sleepers[kSleeper + 2].x;
+  REQUIRE(std::abs(x_exc - p.toy.sleepers[kSleeper].x) >= p.toy.rail.kernel_range);
+  const core::PointReceptance ht(p.toy, p.scenario, x_exc), he(p.equivalent, p.scenario, x_exc);
+  for (double f : {5.0, 80.0, 350.0, 1000.0}) {
+    const std::complex<double> a = ht(f), b = he(f);
+    INFO("f = " << f << " Hz");
+    CHECK(std::abs(a - b) <= 1e-8 * std::abs(b));
+  }
+}
+
+TEST_CASE("The assembled receptance agrees with the structured solve on the built-in elements", "[verification]") {
+  // Two methods for one linear system: the structured solve condenses each sleeper onto its seats and works in the
+  // 2 ns seat displacements (the Woodbury identity), the assembled one solves the whole modal system at once. Only
+  // the LU solves' round-off differs (cond ~ 1e6 at the resonances): 1e-8 relative.
+  const core::BuiltModel b = trackdyn::test::build(track_text(), "toy");
+  const core::Model m = core::track_alone(b.model);
+  for (double x : {m.sleepers[kSleeper].x, m.sleepers[kSleeper].x + 0.3, 2.0}) {
+    const core::PointReceptance h(m, b.scenario, x);
+    for (double f : {2.0, 60.0, 400.0, 1100.0, 1900.0}) {
+      INFO("x = " << x << " m, f = " << f << " Hz");
+      CHECK(std::abs(h.assembled(f) - h(f)) <= 1e-8 * std::abs(h(f)));
+    }
+  }
+}
+
+TEST_CASE("Elements validate their own parameters", "[unit][input]") {
+  core::Model m = core::track_alone(trackdyn::test::build(track_text(), "toy").model);
+  for (const auto& e : m.elements) CHECK(e->validate(m).empty());
+  m.sleepers[3].pad.damping = -1.0;
+  m.sleepers[5].bed[0].k_ballast = 0.0;
+  std::vector<std::string> all;
+  for (const auto& e : m.elements)
+    for (const std::string& p : e->validate(m)) all.push_back(e->name() + ": " + p);
+  REQUIRE(all.size() == 2);
+  CHECK(all[0] == "railpad: sleeper 4: pad.damping: expected >= 0 N s/m, got -1");
+  CHECK(all[1].rfind("support stack: sleeper 6 bed point 1: ballast stiffness: expected > 0 N/m", 0) == 0);
+}
