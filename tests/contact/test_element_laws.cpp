@@ -15,6 +15,16 @@ using trackdyn::test::WithinRel;
 
 namespace {
 constexpr double kR0 = 2.0e-10;  // residual flexibility [m/N], the order of 60E1 at 2 kHz
+
+SupportPoint usp_on_ballast() {  // a damped USP on damped ballast: the node is a state
+  SupportPoint p;
+  p.has_usp = true;
+  p.k_usp = 60e6;
+  p.c_usp = 20e3;
+  p.k_ballast = 90e6;
+  p.c_ballast = 60e3;
+  return p;
+}
 }
 
 TEST_CASE("Pad in series with r0: the spring part solves S = F(chi - r0 S)", "[unit][verification]") {
@@ -47,12 +57,7 @@ TEST_CASE("Pad in series with r0: the spring part solves S = F(chi - r0 S)", "[u
 
 TEST_CASE("Support stack: complex stiffness agrees with the time-domain law at a harmonic state",
           "[unit][verification]") {
-  SupportPoint p;
-  p.has_usp = true;
-  p.k_usp = 60e6;
-  p.c_usp = 20e3;
-  p.k_ballast = 90e6;
-  p.c_ballast = 60e3;
+  SupportPoint p = usp_on_ballast();
   p.tensionless = false;  // bilateral: the linear stack
   const double omega = 2 * M_PI * 40.0;
   const std::complex<double> i(0.0, 1.0);
@@ -72,12 +77,7 @@ TEST_CASE("Support stack: complex stiffness agrees with the time-domain law at a
 }
 
 TEST_CASE("Support stack: power in = rate of strain energy + dissipation", "[unit][verification]") {
-  SupportPoint p;
-  p.has_usp = true;
-  p.k_usp = 60e6;
-  p.c_usp = 20e3;
-  p.k_ballast = 90e6;
-  p.c_ballast = 60e3;
+  SupportPoint p = usp_on_ballast();
   p.gap = 0.1e-3;
   const double zs = 0.6e-3, zds = 0.02, zn = 0.35e-3;  // closed: z_n > g
   const SupportResponse r = evaluate(p, zs, zds, zn);
