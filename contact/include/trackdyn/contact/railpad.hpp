@@ -3,6 +3,7 @@
 // χ > 0 compresses the pad), bilateral because the clips hold the rail.
 //   linear:    F = k χ + c χ̇
 //   nonlinear: F = F_curve(χ) + c χ̇   (pad.curve; then `stiffness` is unused and must be 0)
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,44 @@ struct Railpad {
   }
   std::vector<std::string> validate() const;
 };
+
+// The pad in series with the rail's residual flexibility r0 [m/N] (the compliance of the rail's omitted modes
+// at the seat, core/residual_flexibility.hpp). χ is then the compression from the retained modes; the pad's own
+// compression is e = χ − r0 F and F = k e + c ė. Exactly, that is a first-order internal state,
+//   c ė = χ/r0 − (k + 1/r0) e,   time constant τ = c/(k + 1/r0) = c r0/(1 + k r0)
+// (1.9 µs for 120 kN/mm, 15 kNs/m on 60E1 at 3 kHz: far below any usable rk4 step), with the complex stiffness
+//   K(ω) = (k + iωc)/(1 + (k + iωc) r0)
+//        = k_s + iω c_s/(1 + ω²τ²) + (ω²τ²/(1 + ω²τ²)) / (r0 (1 + k r0)),
+//   k_s = k/(1 + k r0),   c_s = c/(1 + k r0)².
+// The model uses its low-frequency equivalent, k_s in parallel with c_s (the first two terms of K's expansion
+// in ω; no state, and c_s < c, so no eigenvalue grows). Its error |K − (k_s + iω c_s)|/|K| ≈ ω²τ²/(k r0) · k_s/|K|
+// reaches 1 % at 1.21 kHz for that pad (equivalent_departure(); the old law, k_s in parallel with c, at
+// 0.42 kHz): the exact K stiffens towards 1/r0, like a negative mass c² r0/(1 + k r0)³ = 0.03 kg per seat.
+// A force curve, linearised about its own compression e: S(χ) solves S = F_curve(χ − r0 S), its slope is
+// k_s = k_t/(1 + k_t r0) and c_s = c/(1 + k_t r0)², k_t = F_curve'(e) (so c_s steps where e crosses a break
+// point of the curve, by 2 c r0 Δk_t relative to c).
+
+/// k_s = k/(1 + k r0) [N/m]: the spring k [N/m] in series with r0 [m/N].
+inline double series_stiffness(double k, double r0) { return k / (1.0 + k * r0); }
+/// c_s = c/(1 + k r0)² [N s/m]: the damper c of a pad of (tangent) stiffness k, in series with r0.
+inline double series_damping(double k, double c, double r0) {
+  const double a = 1.0 + k * r0;
+  return c / (a * a);
+}
+/// The exact K(ω) = (k + iωc)/(1 + (k + iωc) r0) [N/m] at ω [rad/s].
+std::complex<double> series_complex_stiffness(double k, double c, double r0, double omega);
+/// |K(ω) − (k_s + iω c_s)| / |K(ω)|: the relative error of the equivalent at ω [rad/s].
+double equivalent_error(double k, double c, double r0, double omega);
+/// The lowest ω [rad/s] where equivalent_error reaches `relative` (it grows with ω); +inf where it never does
+/// (c = 0 or r0 = 0: the equivalent is exact).
+double equivalent_departure(double k, double c, double r0, double relative);
+
+/// The pad's forces for the modal compression χ [m] and its rate, in series with r0 (the equivalent above).
+struct SeriesPad {
+  double spring = 0.0;     ///< S [N]: the spring part (k_s χ, or the curve's S(χ))
+  double stiffness = 0.0;  ///< k_s = dS/dχ [N/m]
+  double damping = 0.0;    ///< c_s [N s/m]: the damper's force is c_s χ̇
+};
+SeriesPad series_pad(const Railpad& pad, double chi, double r0);
 
 }  // namespace trackdyn::contact
