@@ -8,3 +8,7 @@ target_link_libraries(modes_bench PRIVATE trackdyn_modes benchmark::benchmark tr
 add_executable(rhs_bench rhs_bench.cpp)
 target_compile_definitions(rhs_bench PRIVATE TRACKDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(rhs_bench PRIVATE trackdyn_core benchmark::benchmark trackdyn_warnings)
+
+# The largest stable rk4 step of a case, by bisection (no Google Benchmark; see its file comment).
+add_executable(stable_step stable_step.cpp)
+target_link_libraries(stable_step PRIVATE trackdyn_core trackdyn_warnings)

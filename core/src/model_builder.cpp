@@ -474,6 +474,10 @@ BuiltModel build_model(const Case& c) {
     }
   }
   m.sleeper_x = info.sleeper_x;
+  // [padphys] The pads near each other on a rail, for the pad-to-pad cross terms r(x_j - x_i) (rhs.cpp).
+  for (int i = 0; i < ns; ++i)
+    for (int j = i + 1; j < ns && m.sleeper_x[j] - m.sleeper_x[i] < m.rail.kernel_range; ++j)
+      m.pad_pairs.push_back({i, j, m.rail.cross_flexibility(m.sleeper_x[j] - m.sleeper_x[i])});
   m.rail_distance = c.track.rail_distance;
 
   // Sleeper types: one per section with its own [sleeper], one shared by all the others.

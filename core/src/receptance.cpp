@@ -32,7 +32,7 @@ Complex bed_stiffness(const contact::SupportPoint& p, double omega) {
 }  // namespace
 
 std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
-                                                   std::vector<double>* pad_tangent) {
+                                                   std::vector<contact::SeriesPad>* pads) {
   const int ns = m.num_sleepers();
   std::vector<std::vector<bool>> closed(static_cast<std::size_t>(ns));
   bool any_gap = false, any_curve = false;
@@ -40,10 +40,11 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
     for (const contact::SupportPoint& p : s.bed) any_gap = any_gap || p.gap > 0.0;
     any_curve = any_curve || s.pad.curve != nullptr;
   }
-  if (pad_tangent) {
-    pad_tangent->assign(static_cast<std::size_t>(2 * ns), 0.0);
+  const double r0 = m.rail.residual_flexibility;
+  if (pads) {  // [padphys] unloaded: chi = 0
+    pads->assign(static_cast<std::size_t>(2 * ns), contact::SeriesPad{});
     for (int i = 0; i < ns; ++i)
-      for (int r = 0; r < 2; ++r) (*pad_tangent)[2 * i + r] = m.sleepers[i].pad.tangent_stiffness(0.0);
+      for (int r = 0; r < 2; ++r) (*pads)[2 * i + r] = contact::series_pad(m.sleepers[i].pad, 0.0, r0);
   }
   const bool solve = m.gravity && (any_gap || any_curve);
   if (solved) *solved = solve;
@@ -70,12 +71,10 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved,
       const double z_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
       closed[i].push_back(p.bilateral() || contact::static_force(p, z_s, nullptr) > 0.0);
     }
-    if (pad_tangent && site.pad.curve) {
-      const double r0 = track.rail.residual_flexibility;
+    if (pads && site.pad.curve) {  // [padphys] the law of rhs.cpp at the modal compression chi
       for (int r = 0; r < 2; ++r) {
-        // the curve's argument in rhs.cpp: the pad's own compression chi - r0 S
         const double chi = ws.seat_u[r][i] - ws.sleeper_seat_u[2 * i + r];
-        (*pad_tangent)[2 * i + r] = site.pad.tangent_stiffness(chi - r0 * ws.pad_spring[2 * i + r]);
+        (*pads)[2 * i + r] = contact::series_pad(site.pad, chi, r0);
       }
     }
   }
@@ -103,14 +102,16 @@ PointReceptance::PointReceptance(const Model& m, double x, int rail, bool use_sy
   cross_.resize(ns);
   for (int j = 0; j < ns; ++j) cross_[j] = m.rail.cross_flexibility(m.sleepers[j].x - x);
 
-  std::vector<double> tangent;
-  const std::vector<std::vector<bool>> closed = self_weight_contact(m, &solved_static_, &tangent);
+  std::vector<contact::SeriesPad> pads;
+  const std::vector<std::vector<bool>> closed = self_weight_contact(m, &solved_static_, &pads);
   sleepers_.resize(static_cast<std::size_t>(ns));
   for (int j = 0; j < ns; ++j) {
     Sleeper& s = sleepers_[j];
     s.type = m.sleepers[j].type;
-    for (int r = 0; r < 2; ++r) s.k_e[r] = tangent[2 * j + r] / (1.0 + tangent[2 * j + r] * r0_);
-    s.c_p = m.sleepers[j].pad.damping;
+    for (int r = 0; r < 2; ++r) {  // [padphys]
+      s.k_e[r] = pads[2 * j + r].stiffness;
+      s.c_p[r] = pads[2 * j + r].damping;
+    }
     const SleeperType& type = m.sleeper_types[s.type];
     for (std::size_t b = 0; b < closed[j].size(); ++b) {
       if (!closed[j][b]) {
@@ -163,9 +164,9 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
   const Complex h00(wx_.dot(dre.cwiseProduct(wx_)), wx_.dot(dim.cwiseProduct(wx_)));
 
   // Sleepers condensed on their seats: A = D_s + B^T K_b B + psi^T K psi, T = psi A^-1 psi^T,
-  // F = (I - K T)(K u + K_e rho), K = diag(kappa_0, kappa_1).
+  // F = (I - K T)(K u + K_e rho), K = diag(kappa_0, kappa_1), kappa = k_s + i omega c_s (railpad.hpp) [padphys].
   std::vector<Matrix2c> z(static_cast<std::size_t>(ns)), y(static_cast<std::size_t>(ns)),
-      t(static_cast<std::size_t>(ns));
+      t(static_cast<std::size_t>(ns)), kap(static_cast<std::size_t>(ns));
   for (int j = 0; j < ns; ++j) {
     const Sleeper& s = sleepers_[j];
     const SleeperType& type = m_.sleeper_types[s.type];
@@ -176,45 +177,38 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
       a += bed_stiffness(s.group_point[grp], w) * s.group_bed[grp].cast<Complex>();
     Matrix2c kappa = Matrix2c::Zero(), ke = Matrix2c::Zero();
     for (int r = 0; r < 2; ++r) {
-      kappa(r, r) = Complex(s.k_e[r], w * s.c_p);
+      kappa(r, r) = Complex(s.k_e[r], w * s.c_p[r]);
       ke(r, r) = s.k_e[r];
     }
     const Eigen::MatrixXcd psi = type.seat.cast<Complex>();  // 2 x n
     a.noalias() += psi.transpose() * kappa * psi;
     const Eigen::MatrixXcd x = a.partialPivLu().solve(psi.transpose());  // n x 2
     t[j] = psi * x;
+    kap[j] = kappa;
     const Matrix2c i_kt = Matrix2c::Identity() - kappa * t[j];
     z[j] = i_kt * kappa;
     y[j] = i_kt * ke;
   }
 
-  // Rail-seat displacements u (index r ns + i): (I + G^ Z) u = a g - G^ Y rho, rho_jr = r(d_j) a_r.
-  const int n2 = 2 * ns;
-  Eigen::VectorXcd rhs(n2);
-  Eigen::VectorXcd yrho(n2);  // Y_j rho_j, stacked like u
-  for (int j = 0; j < ns; ++j) {
-    for (int r = 0; r < 2; ++r) yrho[r * ns + j] = cross_[j] * (y[j](r, 0) * a_[0] + y[j](r, 1) * a_[1]);
-  }
-  for (int r = 0; r < 2; ++r) rhs.segment(r * ns, ns) = a_[r] * g - g_mat * yrho.segment(r * ns, ns);
+  // Rail-seat displacements u (index r ns + i): (I + G^ Z) u = a g - G^ Y rho, rho the displacement that the pad
+  // springs see beyond the modal one: rho_jr = r(d_j) a_r from the force at x, and [padphys] the pad-to-pad cross
+  // terms of rhs.cpp, -Σ_l r(d_jl) k_s,l chi_l with chi_l = u_l - seat_l the pads' modal compressions.
   // Sleepers symmetric about the track's centre line (Z_00 = Z_11, Z_01 = Z_10, every sleeper): the rails'
   // sum and difference u_s,a = (u_0 ± u_1)/2 decouple, (I + G (Z_00 ± Z_01)) u_s,a = (rhs_0 ± rhs_1)/2, and
   // the difference vanishes for in-phase forcing.
+  const int n2 = 2 * ns;
   bool symmetric = use_symmetry_;
   for (int j = 0; j < ns && symmetric; ++j) {
     const double tol = 1e-12 * z[j].cwiseAbs().maxCoeff();
     symmetric = std::abs(z[j](0, 0) - z[j](1, 1)) <= tol && std::abs(z[j](0, 1) - z[j](1, 0)) <= tol;
   }
-  Eigen::VectorXcd u(n2);
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu[2];  // symmetric: sum and difference; else lu[0], the 2 ns system
   if (symmetric) {
-    u.setZero();
-    for (int sign : {1, -1}) {
-      const Eigen::VectorXcd b = 0.5 * (rhs.head(ns) + double(sign) * rhs.tail(ns));
-      if (b.cwiseAbs().maxCoeff() == 0.0) continue;
+    for (int k = 0; k < 2; ++k) {
+      const double sign = k == 0 ? 1.0 : -1.0;
       Eigen::MatrixXcd sys = Eigen::MatrixXcd::Identity(ns, ns);
-      for (int j = 0; j < ns; ++j) sys.col(j) += g_mat.col(j) * (z[j](0, 0) + double(sign) * z[j](0, 1));
-      const Eigen::VectorXcd part = sys.partialPivLu().solve(b);
-      u.head(ns) += part;
-      u.tail(ns) += double(sign) * part;
+      for (int j = 0; j < ns; ++j) sys.col(j) += g_mat.col(j) * (z[j](0, 0) + sign * z[j](0, 1));
+      lu[k].compute(sys);
     }
   } else {
     Eigen::MatrixXcd sys = Eigen::MatrixXcd::Identity(n2, n2);
@@ -224,10 +218,64 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
         auto blk = sys.block(r * ns, s * ns, ns, ns);
         for (int j = 0; j < ns; ++j) blk.col(j) += g_mat.col(j) * z[j](r, s);
       }
-    u = sys.partialPivLu().solve(rhs);
+    lu[0].compute(sys);
+  }
+  auto solve = [&](const Eigen::VectorXcd& rhs) {
+    if (!symmetric) return Eigen::VectorXcd(lu[0].solve(rhs));
+    Eigen::VectorXcd u = Eigen::VectorXcd::Zero(n2);
+    for (int k = 0; k < 2; ++k) {
+      const double sign = k == 0 ? 1.0 : -1.0;
+      const Eigen::VectorXcd b = 0.5 * (rhs.head(ns) + sign * rhs.tail(ns));
+      if (b.cwiseAbs().maxCoeff() == 0.0) continue;
+      const Eigen::VectorXcd part = lu[k].solve(b);
+      u.head(ns) += part;
+      u.tail(ns) += sign * part;
+    }
+    return u;
+  };
+  std::vector<Eigen::Vector2cd> rho_x(static_cast<std::size_t>(ns)), rho(static_cast<std::size_t>(ns));
+  for (int j = 0; j < ns; ++j) rho_x[j] = Eigen::Vector2cd(cross_[j] * a_[0], cross_[j] * a_[1]);
+  rho = rho_x;
+  auto seat_of = [&](int j, const Eigen::Vector2cd& uj) {  // the sleeper at its seats
+    return Eigen::Vector2cd(t[j] * (kap[j] * uj + Eigen::Vector2cd(sleepers_[j].k_e[0] * rho[j][0],
+                                                                  sleepers_[j].k_e[1] * rho[j][1])));
+  };
+  Eigen::VectorXcd u(n2), rhs(n2), yrho(n2);
+  auto solve_with_rho = [&] {
+    for (int j = 0; j < ns; ++j) {
+      const Eigen::Vector2cd yr = y[j] * rho[j];
+      yrho[j] = yr[0];
+      yrho[ns + j] = yr[1];
+    }
+    for (int r = 0; r < 2; ++r) rhs.segment(r * ns, ns) = a_[r] * g - g_mat * yrho.segment(r * ns, ns);
+    u = solve(rhs);
+  };
+  solve_with_rho();
+  // [padphys] The cross terms couple the pads only weakly (k_s r(d) ~ 2e-4 per neighbour): a fixed-point
+  // iteration on rho, one back-substitution each, contracts by ~4e-4 per pass.
+  for (int pass = 0; pass < 20 && !m_.pad_pairs.empty(); ++pass) {
+    std::vector<Eigen::Vector2cd> next = rho_x;
+    for (const Model::PadPair& pp : m_.pad_pairs) {
+      const int js[2] = {pp.i, pp.j};
+      for (int e = 0; e < 2; ++e) {
+        const int j = js[e], l = js[1 - e];
+        const Eigen::Vector2cd ul(u[l], u[ns + l]);
+        const Eigen::Vector2cd chi = ul - seat_of(l, ul);
+        for (int r = 0; r < 2; ++r) next[j][r] -= pp.r * sleepers_[l].k_e[r] * chi[r];
+      }
+    }
+    double change = 0.0, size = 0.0;
+    for (int j = 0; j < ns; ++j) {
+      change = std::max(change, (next[j] - rho[j]).cwiseAbs().maxCoeff());
+      size = std::max(size, next[j].cwiseAbs().maxCoeff());
+    }
+    rho = next;
+    solve_with_rho();
+    if (change <= 1e-12 * size) break;
   }
 
-  // Back at x: U_r = a_r h00 - g^T F_r + a_r r0 - sum_j r(d_j) S_jr.
+  // Back at x: U_r = a_r h00 - g^T F_r + a_r r0 - sum_j r(d_j) S_jr, S_j the spring force that the wheel sees in
+  // rhs.cpp: k_s (chi_j + rho_x,j), without the pad-to-pad terms (which keeps the network symmetric).
   Complex num = 0.0;
   double den = 0.0;
   for (int r = 0; r < 2; ++r) {
@@ -235,15 +283,11 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
     Complex ur = a_[r] * (h00 + r0_);
     for (int j = 0; j < ns; ++j) {
       const Eigen::Vector2cd uj(u[j], u[ns + j]);
-      const Eigen::Vector2cd rho(cross_[j] * a_[0], cross_[j] * a_[1]);
-      const Eigen::Vector2cd f = z[j] * uj + y[j] * rho;
+      const Eigen::Vector2cd f = z[j] * uj + y[j] * rho[j];
       ur -= g[j] * f[r];
       if (cross_[j] != 0.0) {
-        Eigen::Matrix2cd kappa = Matrix2c::Zero();
-        for (int k = 0; k < 2; ++k) kappa(k, k) = Complex(sleepers_[j].k_e[k], w * sleepers_[j].c_p);
-        const Eigen::Vector2cd seat = t[j] * (kappa * uj + Eigen::Vector2cd(sleepers_[j].k_e[0] * rho[0],
-                                                                            sleepers_[j].k_e[1] * rho[1]));
-        const Complex spring = sleepers_[j].k_e[r] * (uj[r] - seat[r] + rho[r]);
+        const Eigen::Vector2cd seat = seat_of(j, uj);
+        const Complex spring = sleepers_[j].k_e[r] * (uj[r] - seat[r] + rho_x[j][r]);
         ur -= cross_[j] * spring;
       }
     }

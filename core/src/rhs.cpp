@@ -84,6 +84,8 @@ Workspace::Workspace(const Model& m) {
   scratch_fill(seat_uv, 4, ns);
   scratch_fill(pad_force, 2 * ns);
   scratch_fill(pad_spring, 2 * ns);
+  scratch_fill(pad_k, 2 * ns);
+  scratch_fill(pad_cross, 2 * ns);
   scratch_fill(near_r, ns);
   scratch_fill(near_dr, ns);
   scratch_fill(near_k, ns);
@@ -152,28 +154,29 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
     Map<MatrixXd>(w.bed_zdot.data() + run.bed_offset, nb, run.count).noalias() = type.bed * v;
   }
 
-  // Pads (SPEC §3 "Railpad": chi = u_rail - u_seat). The spring part S goes in series with the rail's residual
-  // flexibility (k_eff = k / (1 + k r0)); the damper acts on chi_dot (Kelvin element, energy-consistent).
+  // [padphys] Pads (SPEC §3 "Railpad": chi = u_rail - u_seat) in series with the rail's residual flexibility r0:
+  // the equivalent spring S(chi) in parallel with the damper c_s (contact::series_pad, railpad.hpp).
   for (int i = 0; i < ns; ++i) {
     const contact::Railpad& pad = m_.sleepers[i].pad;
     for (int r = 0; r < 2; ++r) {
       const int j = 2 * i + r;
       const double chi = w.seat_u[r][i] - w.sleeper_seat_u[j];
       const double chi_dot = w.seat_v[r][i] - w.sleeper_seat_v[j];
-      double spring;
-      if (pad.curve == nullptr) {
-        spring = pad.stiffness / (1.0 + pad.stiffness * r_res) * chi;
-      } else {
-        // Nonlinear pad in series with r0: S solves S = F_curve(chi - r0 S) (a few Newton steps).
-        spring = pad.force(chi, 0.0);
-        for (int it = 0; it < 8 && r_res > 0.0; ++it) {
-          const double e = chi - r_res * spring;
-          const double g = spring - pad.force(e, 0.0);
-          spring -= g / (1.0 + r_res * pad.tangent_stiffness(e));
-        }
-      }
-      w.pad_spring[j] = spring;
-      w.pad_force[j] = spring + pad.damping * chi_dot;
+      const contact::SeriesPad p = contact::series_pad(pad, chi, r_res);
+      w.pad_spring[j] = p.spring;
+      w.pad_force[j] = p.spring + p.damping * chi_dot;
+      w.pad_k[j] = p.stiffness;
+    }
+  }
+  // [padphys] Pad-to-pad cross terms, first order in r(d): pad j's spring force S_j raises the rail under pad i
+  // by r(d_ij) S_j, so S_i -= k_s,i r(d_ij) S_j. Taken from the uncoupled S (and added after the wheels, which
+  // see the uncoupled S), so that the linear network stays symmetric: its energy is still (1/2) Σ S chi.
+  w.pad_cross.setZero();
+  for (const Model::PadPair& pp : m_.pad_pairs) {
+    for (int r = 0; r < 2; ++r) {
+      const int a = 2 * pp.i + r, b = 2 * pp.j + r;
+      w.pad_cross[a] -= w.pad_k[a] * pp.r * w.pad_spring[b];
+      w.pad_cross[b] -= w.pad_k[b] * pp.r * w.pad_spring[a];
     }
   }
 
@@ -198,8 +201,7 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
       for (int i = i0; i < i1; ++i) {
         w.near_r[i - i0] = rail.cross_flexibility(m_.sleeper_x[i] - xw, &w.near_dr[i - i0]);
         const contact::Railpad& pad = m_.sleepers[i].pad;
-        const double ke = pad.curve ? pad.tangent_stiffness(0.0) : pad.stiffness;
-        w.near_k[i - i0] = ke / (1.0 + ke * r_res);
+        w.near_k[i - i0] = contact::series_stiffness(pad.tangent_stiffness(0.0), r_res);  // [padphys]
       }
       for (int r = 0; r < 2; ++r) {
         const auto qr = x.segment(L.rail_q(r), nr);
@@ -258,6 +260,10 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
     veh.accelerations(vq, x.data() + L.vehicle_v(), w.contact_force.data(),
                       dxdt.data() + L.vehicle_v(), m_.gravity);
   }
+
+  // [padphys] The pad-to-pad cross terms join the pad forces.
+  w.pad_spring += w.pad_cross;
+  w.pad_force += w.pad_cross;
 
   // Support stack at every bed point (contact::evaluate, SPEC §3 "Support stack").
   int bed_index = 0;
@@ -375,11 +381,12 @@ double dissipated_power(const Model& m, const Workspace& ws, const State& x) {
     const SleeperType& type = m.sleeper_types[site.type];
     const auto v = x.segment(L.sleeper_v() + site.q_offset, type.size());
     p += v.dot(type.coeff.c.cwiseProduct(v));
-    for (int r = 0; r < 2; ++r) {
-      const double chi_dot = ws.seat_v[r][i] - type.seat.row(r).dot(v);
-      p += site.pad.damping * chi_dot * chi_dot;
-    }
     const auto q = x.segment(L.sleeper_q() + site.q_offset, type.size());
+    for (int r = 0; r < 2; ++r) {  // [padphys] the pad's damper in series with r0: c_s chi_dot^2
+      const double chi = ws.seat_u[r][i] - type.seat.row(r).dot(q);
+      const double chi_dot = ws.seat_v[r][i] - type.seat.row(r).dot(v);
+      p += contact::series_pad(site.pad, chi, m.rail.residual_flexibility).damping * chi_dot * chi_dot;
+    }
     for (std::size_t b = 0; b < site.bed.size(); ++b) {
       const contact::SupportPoint& sp = site.bed[b];
       const double zd_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(v);

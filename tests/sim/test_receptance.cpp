@@ -30,6 +30,12 @@ using trackdyn::test::RailSection;
 constexpr double kSplitRel = 1e-10;
 /// Issue 3's target for the resonance peaks (FE vs modal model).
 constexpr double kPeakRel = 0.02;
+/// Peak heights (issue 10, the pad in series with r0): the full-track and rail-on-pad peaks within 0.5 %. The
+/// pad's damper outside the series with r0 (the old law) put the rail-on-pad peaks 2.6-2.8 % low; with it in
+/// series they are within 0.3 %. The pinned-pinned peak (1.06 kHz) within 2 %: there the equivalent pad
+/// (railpad.hpp) is 0.7 % too soft, and the peak is 1.4 % low (2.9 % with the old law).
+constexpr double kPeakHeightRel = 0.005;
+constexpr double kPinnedPinnedHeightRel = 0.02;
 /// Issue 3's target for the low-frequency limit against the static track stiffness.
 constexpr double kStaticRel = 0.01;
 /// The element matrices integrated from the shape functions with 4-point Gauss (exact for the degree-6
@@ -292,6 +298,7 @@ TEST_CASE("receptance: peaks and static limit against a frequency-domain FE trac
                   w.name, x, pf.frequency, pf.magnitude, pm.frequency, pm.magnitude,
                   100 * (pm.frequency / pf.frequency - 1), 100 * (pm.magnitude / pf.magnitude - 1));
       CHECK(trackdyn::test::close(pm.frequency, pf.frequency, kPeakRel));
+      CHECK(trackdyn::test::close(pm.magnitude, pf.magnitude, w.span_only ? kPinnedPinnedHeightRel : kPeakHeightRel));
     }
   }
   std::printf("receptance test: %zu frequencies x 2 points, modal %.2f s, total %.2f s\n", f.size(), modal_seconds,

@@ -16,6 +16,8 @@ using trackdyn::test::series;
 
 /// SPEC/issue target for the statics of the default settings (3 kHz and the static correction).
 constexpr double kStaticTargetRel = 0.005;
+/// The truncation error at 2 kHz with the static correction, pad-to-pad cross terms included (issue 10).
+constexpr double kPadCrossRel = 1e-3;
 /// The FE element is exact for nodal loads; only the dense LDLT solve's round-off remains.
 constexpr double kFeExactRel = 1e-9;
 
@@ -134,7 +136,7 @@ TEST_CASE("statics: truncation error against max_frequency (table for VALIDATION
   const double s = 0.6, x_sleeper = 0.3 + 14 * s;
   std::ostringstream table;
   table << "max_frequency [Hz] | static correction | error u over sleeper | u mid-span | max pad | max ballast\n";
-  double err3k = 1.0;
+  double err3k = 1.0, err2k = 1.0;
   for (const double f : {1000.0, 2000.0, 3000.0, 5000.0}) {
     double worst[2] = {0, 0};  // [without, with]
     for (const bool correction : {false, true}) {
@@ -159,12 +161,16 @@ TEST_CASE("statics: truncation error against max_frequency (table for VALIDATION
     // The correction adds the omitted modes' static flexibility: it must bring the model closer to the FE.
     CHECK(worst[1] < worst[0]);
     if (f == 3000.0) err3k = worst[1];
+    if (f == 2000.0) err2k = worst[1];
   }
   std::cout << "\n[test_sim] static truncation error vs FE (wheelset 200 kN, 60E1, 0.6 m, pad 120 kN/mm, "
                "ballast 180 kN/mm):\n"
             << table.str();
   WARN(table.str());
   CHECK(err3k <= kStaticTargetRel);
+  // At 2 kHz the kernel reaches further than at 3 kHz: without the pad-to-pad cross terms the error was
+  // 2.5e-3 (mid-span), with them 8.9e-4 (max pad).
+  CHECK(err2k <= kPadCrossRel);
 }
 
 TEST_CASE("statics: soft supports 0.1 m apart vs infinite beam on a Winkler bed", "[verification]") {

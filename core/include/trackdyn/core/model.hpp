@@ -111,6 +111,13 @@ struct Model {
   std::vector<std::shared_ptr<const contact::ForceCurve>> pad_curves;  ///< owned here, pointed to by pads
 
   std::vector<double> sleeper_x;  ///< [m], ascending (for the wheel's neighbouring pads)
+  /// Pad-to-pad cross terms of the static correction [padphys]: every pair of sleepers i < j closer than the
+  /// rail's kernel_range, with r = r(x_j - x_i) [m/N] (the same on both rails; empty without the correction).
+  struct PadPair {
+    int i = 0, j = 0;
+    double r = 0.0;
+  };
+  std::vector<PadPair> pad_pairs;
   int num_sleepers() const { return static_cast<int>(sleepers.size()); }
   int num_wheelsets() const { return vehicle ? vehicle->num_wheelsets() : 0; }
   /// x of wheelset w at time t: x_start + V t + (its x in the vehicle frame, <= 0).

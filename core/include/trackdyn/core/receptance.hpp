@@ -59,7 +59,7 @@ class PointReceptance {
   struct Sleeper {
     int type = 0;
     double k_e[2] = {0, 0};  ///< pad spring at seat 0 / 1 in series with r0 [N/m], > 0
-    double c_p = 0;          ///< pad damping [N s/m], >= 0
+    double c_p[2] = {0, 0};  ///< pad damper at seat 0 / 1 in series with r0 [N s/m], >= 0 [padphys]
     /// Closed bed points grouped by equal support parameters: one point's stack and Σ B_bᵀ B_b of the group.
     std::vector<contact::SupportPoint> group_point;
     std::vector<Eigen::MatrixXd> group_bed;
@@ -78,9 +78,9 @@ class PointReceptance {
 };
 
 /// Bed points whose ballast carries load in the track's self-weight state, per sleeper and bed point (see the
-/// header comment for when the state is solved); *solved tells whether it was. When pad_tangent is given it
-/// receives the pad tangent stiffness at each rail seat (2 i + r) in that state [N/m] (k_p without a curve).
+/// header comment for when the state is solved); *solved tells whether it was. When pads is given it receives
+/// each rail seat's pad law in series with r0 (2 i + r) in that state (contact::series_pad) [padphys].
 std::vector<std::vector<bool>> self_weight_contact(const Model& m, bool* solved = nullptr,
-                                                   std::vector<double>* pad_tangent = nullptr);
+                                                   std::vector<contact::SeriesPad>* pads = nullptr);
 
 }  // namespace trackdyn::core

@@ -32,6 +32,8 @@ struct Workspace {
   Eigen::VectorXd sleeper_seat_v;        ///< its velocity there [m/s] (2 i + r)
   Eigen::VectorXd pad_force;             ///< [N], compression positive (2 i + r)
   Eigen::VectorXd pad_spring;            ///< spring part of pad_force [N] (2 i + r)
+  Eigen::VectorXd pad_k;                 ///< scratch: the pads' series stiffness k_s [N/m] (2 i + r)
+  Eigen::VectorXd pad_cross;             ///< scratch: the pad-to-pad cross terms of pad_spring [N] (2 i + r)
   Eigen::VectorXd pad_rail[2];           ///< scratch: pad_force of rail r, contiguous (ns)
   Eigen::VectorXd near_r, near_dr, near_k;  ///< scratch: one wheel's neighbouring pads: r(d), r'(d), k_eff
   Eigen::VectorXd bed_force;             ///< [N] at every bed point (sleeper-major)
