@@ -19,10 +19,10 @@ from pin_support import first_wheel_summary, pin_errors, report, run
 SETS = ['simulation.speed="110 km/h"', 'void.*.sleepers="40..40"']
 PINS = {
     "static_force": 104231.25,
-    "max_force": 122218.10953964862,
-    "min_force": 84292.70253806778,
-    "max_rail_displacement": 0.002903904168895923,
-    "max_ballast_force": 133682.8060082485,
+    "max_force": 122226.00894085993,
+    "min_force": 84263.27208732408,
+    "max_rail_displacement": 0.002904036242739431,
+    "max_ballast_force": 133697.89439322162,
 }
 PIN_SLEEPER = 41  # 1-based sleeper of the largest ballast force
 

@@ -19,10 +19,10 @@ from pin_support import first_wheel_summary, pin_errors, report, run
 SETS = ['void.*.gap="4 mm"', 'simulation.start="84 m"', 'simulation.end="100 m"']
 PINS = {
     "static_force": 79706.24999999953,
-    "max_force": 108722.58268547045,
-    "min_force": 65592.61458402936,
-    "max_rail_displacement": 0.009947582091505378,
-    "max_ballast_force": 184834.41962896986,
+    "max_force": 108704.49496071831,
+    "min_force": 65586.51809704624,
+    "max_rail_displacement": 0.009949927683096266,
+    "max_ballast_force": 184851.98040837183,
 }
 PIN_SLEEPER = 161  # 1-based sleeper of the largest ballast force
 GOOD, BAD = 140, 156

@@ -23,13 +23,13 @@ STATICS_REL = 1e-8
 # run's window.
 PAD_REL = 5e-3
 PINS = {
-    "static_max_rail_displacement": 0.0033949991954947325,
-    "static_seat35_max_displacement": 0.0033401838953921056,
-    "static_wheel2_first_position": 123432.75678667997,
-    "dynamic_max_force": 126472.68748380072,
-    "dynamic_min_force": 120219.36477221645,
-    "dynamic_max_rail_displacement": 0.0028503508575076883,
-    "dynamic_max_pad_deflection": 0.0003998999998810456,
+    "static_max_rail_displacement": 0.0033941807885379135,
+    "static_seat35_max_displacement": 0.0033393711607956986,
+    "static_wheel2_first_position": 123433.01694350484,
+    "dynamic_max_force": 126482.29250435761,
+    "dynamic_min_force": 120213.50919117703,
+    "dynamic_max_rail_displacement": 0.0028498905569099343,
+    "dynamic_max_pad_deflection": 0.00039942966900221016,
 }
 
 

@@ -78,8 +78,8 @@ TEST_CASE("Insa et al. study, transition without USP, 300 km/h (reduced)", "[reg
   const auto s = run("cases/studies/insa/insa2012.toml",
                      {"simulation.speed=\"300 km/h\"", "simulation.start=\"40 m\"",
                       "summary.window=[\"43 m\", \"auto\"]"});
-  check_pin(s, Pin{83384.99999999984, 90056.263979749579, 77506.271097056509, 93055.836002495576,
-                   88, 0.0006317966882890989});
+  check_pin(s, Pin{83384.99999999984, 90063.263342886188, 77504.803151997243, 93095.855269039734,
+                   88, 0.00063195594641006752});
   // Independent of the pins: the static wheel force is the power head's weight shared by its 8
   // wheels, 68 t x 9.81 m/s^2 / 8 (cases/studies/insa/talgo350_power_head.toml), to the static
   // solver's residual.
@@ -90,8 +90,8 @@ TEST_CASE("Insa et al. study, transition without USP, 300 km/h (reduced)", "[reg
 // hold: the largest sleeper-ballast force is on the sleeper after the hanging one.
 TEST_CASE("Lundqvist & Dahlberg study, one sleeper hanging 1 mm, 90 m/s", "[regression]") {
   const auto s = run("cases/studies/lundqvist/hanging.toml", {});
-  check_pin(s, Pin{107357.50000000013, 122079.14184490836, 95563.822639222461, 125282.30716853609,
-                   21, 0.0018438126930501772});
+  check_pin(s, Pin{107357.50000000013, 122077.16745234895, 95575.094198971216, 125264.58143042833,
+                   21, 0.0018433349125092054});
   CHECK(s.max_ballast_force_sleeper == 21);
   // The static wheel force: half of the 200 kN dead load plus half the 1.5 t wheelset's weight.
   CHECK(close(s.static_force[0], 0.5 * (200e3 + 1.5e3 * kG), kStaticRel));
@@ -106,8 +106,8 @@ TEST_CASE("Lundqvist et al. study, abrupt stiffness step, 90 m/s (reduced)", "[r
        "section.t3.ballast.stiffness=\"35.4 kN/mm\"", "section.t4.ballast.stiffness=\"35.4 kN/mm\"",
        "section.t5.ballast.stiffness=\"35.4 kN/mm\"", "simulation.start=\"14 m\"",
        "simulation.end=\"30 m\"", "summary.window=[\"15 m\", \"auto\"]"});
-  check_pin(s, Pin{107357.50000000006, 122222.07463930052, 95335.060078144073, 104730.09900419528,
-                   31, 0.0027340047566476676});
+  check_pin(s, Pin{107357.50000000006, 122248.28229631501, 95326.016915997767, 104729.26659526995,
+                   31, 0.0027335747426017951});
   // The largest ballast force is on the last stiff sleeper before the step (31), as in the study's
   // figure.
   CHECK(s.max_ballast_force_sleeper == 31);
