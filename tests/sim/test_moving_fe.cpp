@@ -44,17 +44,17 @@ constexpr int kHanging = 16;             // 1-based, x = 9.3 m
 /// the FE discretisation (8 elements per bay: the bending wavelength at 500 Hz is ~2 m, 27 elements), the
 /// time integrators (Newmark's period error (omega h)^2/12 = 1e-5 at 500 Hz; rk4's is smaller) and the
 /// rail's interior compliance between FE nodes (exact static, quasi-static in dynamics). Together well under
-/// 0.1 kN (measured: at most 47 N); 0.25 kN is 0.3 % of the static wheel load and 1.3-5 % of the dynamic
+/// 0.1 kN (measured: at most 81 N, VALIDATION.md); 0.25 kN is 0.3 % of the static wheel load and 1.3-5 % of the dynamic
 /// range of the filtered force (4.7 kN at 50 km/h, 19 kN at 100 and 200 km/h).
 constexpr double kForceTol = 250.0;
 /// The static rail deflection under the wheel at the start (mid-span): the truncation table of VALIDATION.md
-/// gives 4.5e-4 at mid-span with modes to 3 kHz (5e-5 over a sleeper); measured here 4.4e-4.
+/// gives 5.5e-4 at mid-span with modes to 3 kHz (5e-5 over a sleeper); measured here 3.4e-4.
 constexpr double kStaticRel = 1e-3;
 /// The largest ballast forces at and next to a hanging sleeper (the 2 %). The hanging sleeper's own
 /// largest force comes from the impact on closing and depends on the sleeper's velocity, where the modal
-/// truncation shows most: measured at the 1 mm void, modal 3 kHz 14 967 N, 5 kHz 15 284 N, FE 15 205 N
+/// truncation shows most: measured at the 1 mm void, modal 3 kHz 15 056 N, 5 kHz 15 242 N, FE 15 205 N
 /// (8 elements per bay) and 15 205 N (16): the FE is converged and the modal model approaches it from both
-/// sides as modes are added (-1.6 %, +0.5 %); the neighbours agree to 0.4 %.
+/// sides as modes are added (-1.0 %, +0.24 %); the neighbours agree to 0.3 %.
 constexpr double kBallastRel = 0.02;
 
 std::string case_text(double speed, bool tensionless, double gap) {

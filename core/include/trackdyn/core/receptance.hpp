@@ -7,14 +7,16 @@
 // frequency domain with q(t) = Q e^{iωt}):
 //   rail r:    (ω_n² − ω² + iω 2ζ_nω_n) Q_rn = a_r w_n(x) − Σ_j w_n(x_j) F_jr
 //   sleeper j: (ω_m² − ω² + iω 2ζ_mω_m) Q_jm = Σ_r ψ_m(seat r) F_jr − Σ_b B_bm K_b Z_b
-//   pad j, r:  F_jr = κ (u_jr − s_jr) + k_e ρ_jr,  κ = k_e + iω c_p,  k_e = k_p / (1 + k_p r0)
+//   pad j, r:  F_jr = κ (u_jr − s_jr) + k_e ρ_jr,  κ = k_e + iω c_e,  k_e = k_p / (1 + k_p r0),
+//              c_e = c_p / (1 + k_p r0)² (the pad in series with r0, contact/railpad.hpp)
 //   bed point: K_b = k_b + iω c_b, or with a USP the series K_u K_b / (K_u + K_b), K_u = k_u + iω c_u (the
 //              massless interface node eliminated exactly); 0 for a point whose ballast is open.
 // Static correction (residual flexibility of the omitted rail modes, residual_flexibility.hpp), as rhs.cpp does it
 // for a wheel: r0 in series with every pad (k_e above); at the excitation point r0 in series with the force, and
 // the cross terms r(d_j) to the pads within the kernel's range: the residual deflection r(d_j) F at pad j
 // (ρ_jr = r(d_j) a_r) and, back at x, u_r = w(x)·Q_r + a_r r0 − Σ_j r(d_j) S_jr with S_jr = k_e (u_jr − s_jr + ρ_jr)
-// the pad's spring part. Pad-to-pad cross terms are neglected, as in the time domain.
+// the pad's spring part. The pad-to-pad cross terms of the time domain (pad l's spring force raises the rail
+// under pad j by r(d_jl) S_l) add −Σ_l r(d_jl) k_e,l (u_lr − s_lr) to ρ_jr; they are iterated to convergence.
 //
 // Solution per frequency without forming the coupled modal matrix: each sleeper is condensed onto its two rail
 // seats (F_j = Z_j u_j + Y_j ρ_j, 2 x 2), and the rails' modal dynamic flexibility between seats
