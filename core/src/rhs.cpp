@@ -158,11 +158,19 @@ void Rhs::operator()(const State& x, State& dxdt, double t) const {
   // the equivalent spring S(chi) in parallel with the damper c_s (contact::series_pad, railpad.hpp).
   for (int i = 0; i < ns; ++i) {
     const contact::Railpad& pad = m_.sleepers[i].pad;
+    // a linear pad's k_s and c_s do not depend on chi: once per sleeper (the inline forms of series_pad)
+    contact::SeriesPad linear;
+    if (!pad.curve) {
+      linear.stiffness = contact::series_stiffness(pad.stiffness, r_res);
+      linear.damping = contact::series_damping(pad.stiffness, pad.damping, r_res);
+    }
     for (int r = 0; r < 2; ++r) {
       const int j = 2 * i + r;
       const double chi = w.seat_u[r][i] - w.sleeper_seat_u[j];
       const double chi_dot = w.seat_v[r][i] - w.sleeper_seat_v[j];
-      const contact::SeriesPad p = contact::series_pad(pad, chi, r_res);
+      contact::SeriesPad p = linear;
+      if (pad.curve) p = contact::series_pad(pad, chi, r_res);
+      else p.spring = p.stiffness * chi;
       w.pad_spring[j] = p.spring;
       w.pad_force[j] = p.spring + p.damping * chi_dot;
       w.pad_k[j] = p.stiffness;
