@@ -18,6 +18,8 @@ Workspace::Workspace(const Model& m) {
   scratch_fill(seat_uv, 4, ns);
   scratch_fill(pad_force, 2 * ns);
   scratch_fill(pad_spring, 2 * ns);
+  scratch_fill(pad_k, 2 * ns);
+  scratch_fill(pad_cross, 2 * ns);
   scratch_fill(near_r, ns);
   scratch_fill(near_dr, ns);
   scratch_fill(near_k, ns);

@@ -5,7 +5,8 @@
 //   => δ_c = δ_m + Σ r(d_j) S_j0,  δ + (r0 − Σ k_eff,j r(d_j)²) F(δ) = δ_c  (contact::WheelRailContact::series).
 // The contact force pushes the rail down at the wheel, f_rail += w(x_w) F; its residual deflection loads the
 // nearby pads by k_eff r(d) F, which this element adds to them (rail and sleeper side). It follows the railpads
-// in Model::elements: it reads their spring parts.
+// in Model::elements: it reads their spring parts without the pad-to-pad cross terms, S_j0 = pad_spring −
+// pad_cross (railpads.cpp), as the law above is derived for them; those terms are the pads' own.
 #include <algorithm>
 #include <cmath>
 
@@ -67,7 +68,7 @@ class WheelRailContacts final : public Element {
         const double delta_m = veh.wheel_displacement(vq, k, r) - u_m - eta;
         double delta_c = delta_m, r_eff = r_res;
         for (int i = i0; i < i1; ++i) {
-          delta_c += w.near_r[i - i0] * w.pad_spring[2 * i + r];
+          delta_c += w.near_r[i - i0] * (w.pad_spring[2 * i + r] - w.pad_cross[2 * i + r]);
           r_eff -= w.near_k[i - i0] * w.near_r[i - i0] * w.near_r[i - i0];
         }
         const contact::SeriesContact sc = s.contact(m, k).series(delta_c, r_eff);
@@ -84,8 +85,9 @@ class WheelRailContacts final : public Element {
           const SleeperType& type = m.sleeper_types[site.type];
           f_rail.noalias() -= rail.seat_modes.col(i) * ds;
           w.force.segment(L.sleeper_v() + site.q_offset, type.size()).noalias() += type.seat_tr.col(r) * ds;
-          u_res -= w.near_r[i - i0] * w.pad_spring[2 * i + r];
-          kernel_power -= s.speed * w.near_dr[i - i0] * force * w.pad_spring[2 * i + r];
+          const double s_j = w.pad_spring[2 * i + r] - w.pad_cross[2 * i + r];
+          u_res -= w.near_r[i - i0] * s_j;
+          kernel_power -= s.speed * w.near_dr[i - i0] * force * s_j;
         }
         const int j = 2 * k + r;
         w.delta[j] = sc.delta;
