@@ -486,7 +486,7 @@ void build_rail(const Case& c, const ModelInfo& info, double omega_pp, Model& m)
           : 0.0;
   if (c.rail.static_correction) build_residual_kernel(c, info, m.rail);
   m.sleeper_x = info.sleeper_x;
-  // The pads near each other on a rail, for the pad-to-pad cross terms r(x_j - x_i) (rhs.cpp).
+  // The pads near each other on a rail, for the pad-to-pad cross terms r(x_j - x_i) (elements/railpads.cpp).
   for (int i = 0; i < ns; ++i)
     for (int j = i + 1; j < ns && m.sleeper_x[j] - m.sleeper_x[i] < m.rail.kernel_range; ++j)
       m.pad_pairs.push_back({i, j, m.rail.cross_flexibility(m.sleeper_x[j] - m.sleeper_x[i])});

@@ -61,7 +61,7 @@ std::vector<std::vector<bool>> self_weight_contact(const Model& m, const Scenari
       const double z_s = type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
       closed[i].push_back(p.bilateral() || contact::static_force(p, z_s, nullptr) > 0.0);
     }
-    if (pads && site.pad.curve) {  // the law of rhs.cpp at the modal compression chi
+    if (pads && site.pad.curve) {  // the law of elements/railpads.cpp at the modal compression chi
       for (int r = 0; r < 2; ++r) {
         const double chi = ws.seat_u[r][i] - ws.sleeper_seat_u[2 * i + r];
         (*pads)[2 * i + r] = contact::series_pad(site.pad, chi, r0);
@@ -179,7 +179,7 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
 
   // Rail-seat displacements u (index r ns + i): (I + G^ Z) u = a g - G^ Y rho, rho the displacement that the pad
   // springs see beyond the modal one: rho_jr = r(d_j) a_r from the force at x, and the pad-to-pad cross
-  // terms of rhs.cpp, -Σ_l r(d_jl) k_s,l chi_l with chi_l = u_l - seat_l the pads' modal compressions.
+  // terms of elements/railpads.cpp, -Σ_l r(d_jl) k_s,l chi_l with chi_l = u_l - seat_l the pads' modal compressions.
   // Sleepers symmetric about the track's centre line (Z_00 = Z_11, Z_01 = Z_10, every sleeper): the rails'
   // sum and difference u_s,a = (u_0 ± u_1)/2 decouple, (I + G (Z_00 ± Z_01)) u_s,a = (rhs_0 ± rhs_1)/2, and
   // the difference vanishes for in-phase forcing.
@@ -262,7 +262,7 @@ std::complex<double> PointReceptance::operator()(double frequency) const {
   }
 
   // Back at x: U_r = a_r h00 - g^T F_r + a_r r0 - sum_j r(d_j) S_jr, S_j the spring force that the wheel sees in
-  // rhs.cpp: k_s (chi_j + rho_x,j), without the pad-to-pad terms (which keeps the network symmetric).
+  // elements/wheel_rail.cpp: k_s (chi_j + rho_x,j), without the pad-to-pad terms (which keeps the network symmetric).
   Complex num = 0.0;
   double den = 0.0;
   for (int r = 0; r < 2; ++r) {

@@ -390,3 +390,57 @@ TEST_CASE("receptance: bad excitation point or rail", "[input]") {
   const trackdyn::core::PointReceptance h(built.model, built.scenario, 10.0);
   CHECK_THROWS_AS(h(0.0), trackdyn::InputError);
 }
+
+TEST_CASE("railpads' dynamic stiffness at 0 Hz is the Hessian of their stored energy, pad-to-pad terms included",
+          "[verification]") {
+  // Linear pads with the static correction (so Model::pad_pairs is not empty): the pads' stored energy
+  // (1/2) Σ S χ at modal displacements q is (1/2) qᵀ K q with K the railpads' add_dynamic_stiffness at ω = 0.
+  namespace core = trackdyn::core;
+  namespace contact = trackdyn::contact;
+  const auto built = trackdyn::test::build(std::string(R"(title = "pad stiffness"
+[simulation]
+speed = "100 km/h"
+start = "4 m"
+end = "5 m"
+)") + trackdyn::test::kRailTable + R"(max_frequency = "2 kHz"
+[sleeper]
+model = "rigid"
+mass = "270 kg"
+support = "rail-seats"
+[track]
+end_clearance = "1 m"
+[[section]]
+name = "a"
+sleepers = 12
+spacing = "0.6 m"
+pad = { stiffness = "120 kN/mm", damping = "15 kNs/m" }
+ballast = { stiffness = "180 kN/mm", damping = "60 kNs/m" }
+[vehicle]
+type = "wheelset"
+wheelset = { mass = "1.8 t", radius = "0.46 m", load = "100 kN" }
+)");
+  const core::Model& m = built.model;
+  REQUIRE(!m.pad_pairs.empty());
+  const core::Element& pads = *m.elements.front();
+  REQUIRE(pads.name() == "railpad");
+  core::Linearisation lin;
+  for (int i = 0; i < m.num_sleepers(); ++i)
+    for (int r = 0; r < 2; ++r) lin.pads.push_back(contact::series_pad(m.sleepers[i].pad, 0.0, m.rail.residual_flexibility));
+  core::DynamicStiffness k(m.layout);
+  pads.add_dynamic_stiffness(m, 0.0, lin, k);
+  // a modal state: every modal displacement 1e-6 (1 + 0.3 sin n), velocities 0; the rail moves down (z down)
+  // away from the wheel, which stays at 0: no contact force, so no wheel load on the pads' spring parts
+  core::State x = core::State::Zero(m.layout.size());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(k.size());
+  for (int i = 0; i < m.layout.size(); ++i)
+    if (k.row(i) >= 0) x[i] = q[k.row(i)] = 1e-6 * (1.0 + 0.3 * std::sin(1.0 + i));
+  core::Workspace ws(m);
+  core::State dxdt(x.size());
+  core::Rhs(m, built.scenario, ws)(x, dxdt, 0.0);
+  REQUIRE(ws.contact_force.cwiseAbs().maxCoeff() == 0.0);
+  const double energy = pads.stored_energy(m, built.scenario, ws, x);
+  const double quadratic = 0.5 * q.dot(k.matrix().real() * q);
+  CHECK(k.matrix().imag().norm() == 0.0);
+  // without the pair terms the two differ by ~ k_s r(0.6 m) ~ 1e-4 relative
+  CHECK(std::abs(energy - quadratic) <= 1e-10 * std::abs(energy));
+}

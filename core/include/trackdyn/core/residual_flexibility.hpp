@@ -11,7 +11,7 @@
 // 1/(EI k^4) + 1/(kGA k^2), the static compliance of the beam.) Its range is short (decay length ~ 1/k_max,
 // ~0.13 m at 3 kHz for 60E1): it is added in series to each point force (pads and wheels), and the cross terms
 // r(d) between each wheel and the pads within residual_kernel's range are included, and the pad-to-pad cross
-// terms to first order (Model::pad_pairs, rhs.cpp; r(0.6 m) = 0.013 r(0) at 3 kHz, more at lower cut-offs).
+// terms to first order (Model::pad_pairs, elements/railpads.cpp; r(0.6 m) = 0.013 r(0) at 3 kHz, more at lower cut-offs).
 #include <vector>
 
 #include "trackdyn/modes/beam.hpp"
