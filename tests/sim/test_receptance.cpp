@@ -443,4 +443,16 @@ wheelset = { mass = "1.8 t", radius = "0.46 m", load = "100 kN" }
   CHECK(k.matrix().imag().norm() == 0.0);
   // without the pair terms the two differ by ~ k_s r(0.6 m) ~ 1e-4 relative
   CHECK(std::abs(energy - quadratic) <= 1e-10 * std::abs(energy));
+
+  // The damper, c_s = c/(1 + k r0)² (railpad.hpp): at velocities v = q the dissipated power Σ c_s χ̇² is
+  // qᵀ Im K(ω) q / ω (c instead of c_s differs by 2 k r0 ~ 3 %).
+  const double omega = 2.0 * 3.141592653589793 * 100.0;
+  core::DynamicStiffness kw(m.layout);
+  pads.add_dynamic_stiffness(m, omega, lin, kw);
+  const core::StateLayout& L = m.layout;
+  for (int r = 0; r < 2; ++r) x.segment(L.rail_v(r), L.n_rail()) = x.segment(L.rail_q(r), L.n_rail());
+  x.segment(L.sleeper_v(), L.n_sleeper()) = x.segment(L.sleeper_q(), L.n_sleeper());
+  core::Rhs(m, built.scenario, ws)(x, dxdt, 0.0);
+  const double power = pads.dissipated_power(m, built.scenario, ws, x);
+  CHECK_THAT(power, trackdyn::test::WithinRel(q.dot(kw.matrix().imag() * q) / omega, 1e-12));
 }
