@@ -33,7 +33,7 @@ std::complex<double> PointReceptance::assembled(double frequency) const {
       const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(j)};
       d.push_back(k.vector(rail) - k.vector(sleeper_point(m, j, type.seat.row(r).transpose())));
       const double rho = cross_[j] * a_[r];
-      if (rho != 0.0) load -= (lin_.pad_tangent[static_cast<std::size_t>(2 * j + r)] * rho) * d.back().cast<Complex>();
+      if (rho != 0.0) load -= (lin_.pads[static_cast<std::size_t>(2 * j + r)].stiffness * rho) * d.back().cast<Complex>();
     }
   }
   Eigen::VectorXd px[2];
@@ -51,7 +51,7 @@ std::complex<double> PointReceptance::assembled(double frequency) const {
     for (int j = 0; j < m.num_sleepers(); ++j) {
       if (cross_[j] == 0.0) continue;
       const std::size_t i = static_cast<std::size_t>(2 * j + r);
-      const Complex spring = lin_.pad_tangent[i] * (d[i].cast<Complex>().dot(q) + cross_[j] * a_[r]);
+      const Complex spring = lin_.pads[i].stiffness * (d[i].cast<Complex>().dot(q) + cross_[j] * a_[r]);
       u -= cross_[j] * spring;
     }
     num += a_[r] * u;

@@ -51,8 +51,12 @@ TEST_CASE("Pad in series with r0: the spring part solves S = F(chi - r0 S)", "[u
     CHECK_THAT(pad.series_tangent(e, 1e-8), WithinRel(fd, 1e-6));
   }
   CHECK(pad.steepest_stiffness() == 1.5e8);
-  CHECK(pad.complex_stiffness(100.0, 3e7) == std::complex<double>(3e7, 1e6));
-  CHECK(pad.dissipated_power(0.01) == 1e4 * 1e-4);
+  // the linearisation's complex stiffness and dissipation: k_s + iω c_s and c_s χ̇², c_s = c/(1 + k_t r0)²
+  const SeriesPad lin = series_pad(pad, 0.4e-3, 1e-8);
+  const double kt = curve.slope(0.4e-3 - 1e-8 * lin.spring);
+  CHECK(lin.complex_stiffness(100.0) == std::complex<double>(lin.stiffness, 100.0 * lin.damping));
+  CHECK_THAT(lin.damping, WithinRel(1e4 / ((1.0 + kt * 1e-8) * (1.0 + kt * 1e-8)), 1e-15));
+  CHECK(lin.dissipated_power(0.01) == lin.damping * 0.01 * 0.01);
 }
 
 TEST_CASE("Support stack: complex stiffness agrees with the time-domain law at a harmonic state",

@@ -30,6 +30,12 @@ using trackdyn::test::RailSection;
 constexpr double kSplitRel = 1e-10;
 /// Issue 3's target for the resonance peaks (FE vs modal model).
 constexpr double kPeakRel = 0.02;
+/// Peak heights (issue 10, the pad in series with r0): the full-track and rail-on-pad peaks within 0.5 %. The
+/// pad's damper outside the series with r0 (the old law) put the rail-on-pad peaks 2.6-2.8 % low; with it in
+/// series they are within 0.3 %. The pinned-pinned peak (1.06 kHz) within 2 %: there the equivalent pad
+/// (railpad.hpp) is 0.7 % too soft, and the peak is 1.4 % low (2.9 % with the old law).
+constexpr double kPeakHeightRel = 0.005;
+constexpr double kPinnedPinnedHeightRel = 0.02;
 /// Issue 3's target for the low-frequency limit against the static track stiffness.
 constexpr double kStaticRel = 0.01;
 /// The element matrices integrated from the shape functions with 4-point Gauss (exact for the degree-6
@@ -293,6 +299,7 @@ TEST_CASE("receptance: peaks and static limit against a frequency-domain FE trac
                   w.name, x, pf.frequency, pf.magnitude, pm.frequency, pm.magnitude,
                   100 * (pm.frequency / pf.frequency - 1), 100 * (pm.magnitude / pf.magnitude - 1));
       CHECK(trackdyn::test::close(pm.frequency, pf.frequency, kPeakRel));
+      CHECK(trackdyn::test::close(pm.magnitude, pf.magnitude, w.span_only ? kPinnedPinnedHeightRel : kPeakHeightRel));
     }
   }
   std::printf("receptance test: %zu frequencies x 2 points, modal %.2f s, total %.2f s\n", f.size(), modal_seconds,
@@ -382,4 +389,70 @@ TEST_CASE("receptance: bad excitation point or rail", "[input]") {
   CHECK_THROWS_AS(trackdyn::core::PointReceptance(built.model, built.scenario, 1.0, 2), trackdyn::InputError);
   const trackdyn::core::PointReceptance h(built.model, built.scenario, 10.0);
   CHECK_THROWS_AS(h(0.0), trackdyn::InputError);
+}
+
+TEST_CASE("railpads' dynamic stiffness at 0 Hz is the Hessian of their stored energy, pad-to-pad terms included",
+          "[verification]") {
+  // Linear pads with the static correction (so Model::pad_pairs is not empty): the pads' stored energy
+  // (1/2) Σ S χ at modal displacements q is (1/2) qᵀ K q with K the railpads' add_dynamic_stiffness at ω = 0.
+  namespace core = trackdyn::core;
+  namespace contact = trackdyn::contact;
+  const auto built = trackdyn::test::build(std::string(R"(title = "pad stiffness"
+[simulation]
+speed = "100 km/h"
+start = "4 m"
+end = "5 m"
+)") + trackdyn::test::kRailTable + R"(max_frequency = "2 kHz"
+[sleeper]
+model = "rigid"
+mass = "270 kg"
+support = "rail-seats"
+[track]
+end_clearance = "1 m"
+[[section]]
+name = "a"
+sleepers = 12
+spacing = "0.6 m"
+pad = { stiffness = "120 kN/mm", damping = "15 kNs/m" }
+ballast = { stiffness = "180 kN/mm", damping = "60 kNs/m" }
+[vehicle]
+type = "wheelset"
+wheelset = { mass = "1.8 t", radius = "0.46 m", load = "100 kN" }
+)");
+  const core::Model& m = built.model;
+  REQUIRE(!m.pad_pairs.empty());
+  const core::Element& pads = *m.elements.front();
+  REQUIRE(pads.name() == "railpad");
+  core::Linearisation lin;
+  for (int i = 0; i < m.num_sleepers(); ++i)
+    for (int r = 0; r < 2; ++r) lin.pads.push_back(contact::series_pad(m.sleepers[i].pad, 0.0, m.rail.residual_flexibility));
+  core::DynamicStiffness k(m.layout);
+  pads.add_dynamic_stiffness(m, 0.0, lin, k);
+  // a modal state: every modal displacement 1e-6 (1 + 0.3 sin n), velocities 0; the rail moves down (z down)
+  // away from the wheel, which stays at 0: no contact force, so no wheel load on the pads' spring parts
+  core::State x = core::State::Zero(m.layout.size());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(k.size());
+  for (int i = 0; i < m.layout.size(); ++i)
+    if (k.row(i) >= 0) x[i] = q[k.row(i)] = 1e-6 * (1.0 + 0.3 * std::sin(1.0 + i));
+  core::Workspace ws(m);
+  core::State dxdt(x.size());
+  core::Rhs(m, built.scenario, ws)(x, dxdt, 0.0);
+  REQUIRE(ws.contact_force.cwiseAbs().maxCoeff() == 0.0);
+  const double energy = pads.stored_energy(m, built.scenario, ws, x);
+  const double quadratic = 0.5 * q.dot(k.matrix().real() * q);
+  CHECK(k.matrix().imag().norm() == 0.0);
+  // without the pair terms the two differ by ~ k_s r(0.6 m) ~ 1e-4 relative
+  CHECK(std::abs(energy - quadratic) <= 1e-10 * std::abs(energy));
+
+  // The damper, c_s = c/(1 + k r0)² (railpad.hpp): at velocities v = q the dissipated power Σ c_s χ̇² is
+  // qᵀ Im K(ω) q / ω (c instead of c_s differs by 2 k r0 ~ 3 %).
+  const double omega = 2.0 * 3.141592653589793 * 100.0;
+  core::DynamicStiffness kw(m.layout);
+  pads.add_dynamic_stiffness(m, omega, lin, kw);
+  const core::StateLayout& L = m.layout;
+  for (int r = 0; r < 2; ++r) x.segment(L.rail_v(r), L.n_rail()) = x.segment(L.rail_q(r), L.n_rail());
+  x.segment(L.sleeper_v(), L.n_sleeper()) = x.segment(L.sleeper_q(), L.n_sleeper());
+  core::Rhs(m, built.scenario, ws)(x, dxdt, 0.0);
+  const double power = pads.dissipated_power(m, built.scenario, ws, x);
+  CHECK_THAT(power, trackdyn::test::WithinRel(q.dot(kw.matrix().imag() * q) / omega, 1e-12));
 }

@@ -2,8 +2,10 @@
 // against element.hpp alone and appended to Model::elements. The static solve, the right-hand side, the receptance
 // and the energy balance must all see it. The independent check: placed at a rail seat, in parallel with that seat's
 // pad, two such springs (one per rail) are the same track as one whose pad at that sleeper is stiffer by exactly the
-// spring's share, k'/(1 + k' r0) = k/(1 + k r0) + k_t (the pad sits in series with the rail's residual flexibility
-// r0, the toy spring on the modal displacement alone).
+// spring's share, k'/(1 + k' r0) = k/(1 + k r0) + k_t and c'/(1 + k' r0)^2 = c/(1 + k r0)^2 + c_t (the pad sits in
+// series with the rail's residual flexibility r0, the toy spring on the modal displacement alone). The pad-to-pad
+// residual cross terms (second order in r0, Model::pad_pairs) would see the stiffer pad and not the spring, so both
+// tracks are compared without them.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -91,18 +93,21 @@ struct Pair {
 Pair make_pair() {
   const core::BuiltModel b = trackdyn::test::build(track_text(), "toy");
   Pair p{core::track_alone(b.model), core::track_alone(b.model), b.scenario};
+  p.toy.pad_pairs.clear();
+  p.equivalent.pad_pairs.clear();
   core::Model& m = p.toy;
   const core::SleeperType& type = m.sleeper_types[m.sleepers[kSleeper].type];
   for (int r = 0; r < 2; ++r)
     m.elements.push_back(std::make_shared<ToySpring>(core::rail_point(m, r, m.sleepers[kSleeper].x),
                                                      core::sleeper_point(m, kSleeper, type.seat.row(r).transpose()),
                                                      kToyK, kToyC));
-  // k'/(1 + k' r0) = k_e + k_t  =>  k' = K / (1 − K r0), K = k_e + k_t; the dampers add directly
+  // k'/(1 + k' r0) = k_s + k_t  =>  k' = K / (1 − K r0), K = k_s + k_t; c' = (c_s + c_t)(1 + k' r0)^2
   const double r0 = m.rail.residual_flexibility;
   const double big_k = kPadK / (1.0 + kPadK * r0) + kToyK;
+  const double c_s = kPadC / ((1.0 + kPadK * r0) * (1.0 + kPadK * r0));
   trackdyn::contact::Railpad& pad = p.equivalent.sleepers[kSleeper].pad;
   pad.stiffness = big_k / (1.0 - big_k * r0);
-  pad.damping = kPadC + kToyC;
+  pad.damping = (c_s + kToyC) * (1.0 + pad.stiffness * r0) * (1.0 + pad.stiffness * r0);
   return p;
 }
 

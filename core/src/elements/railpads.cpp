@@ -1,6 +1,11 @@
 // Railpads between each rail seat and the rail above it (SPEC §3 "Railpad"), compression χ = u_rail − u_seat:
-// the spring part S in series with the rail's residual flexibility r0 (contact::Railpad::series_spring) and the
-// damper on χ̇. The pad force pushes the rail up and the sleeper down: f_rail −= w(x_i) F, f_sleeper += ψ_seat F.
+// spring and damper in series with the rail's residual flexibility r0, by the low-frequency equivalent S(χ) in
+// parallel with c_s (contact::series_pad, railpad.hpp). The pad force pushes the rail up and the sleeper down:
+// f_rail −= w(x_i) F, f_sleeper += ψ_seat F.
+// Pad-to-pad residual cross terms, first order in r(d) (Model::pad_pairs): pad j's spring force S_j raises the
+// rail under pad i by r(d_ij) S_j, so S_i −= k_s,i r(d_ij) S_j, from the uncoupled S (so the linear network stays
+// symmetric and its energy is still (1/2) Σ S χ). Workspace::pad_cross holds them; pad_spring and pad_force
+// include them. The wheel–rail contact reads the uncoupled parts, pad_spring − pad_cross (wheel_rail.cpp).
 #include <cmath>
 
 #include "../builtin_parts.hpp"
@@ -23,15 +28,34 @@ class Railpads final : public Element {
     const double r0 = m.rail.residual_flexibility;
     for (int i = 0; i < ns; ++i) {
       const contact::Railpad& pad = m.sleepers[i].pad;
+      // a linear pad's k_s and c_s do not depend on χ: once per sleeper (series_pad's linear branch)
+      contact::SeriesPad linear;
+      if (!pad.curve) {
+        linear.stiffness = contact::series_stiffness(pad.stiffness, r0);
+        linear.damping = contact::series_damping(pad.stiffness, pad.damping, r0);
+      }
       for (int r = 0; r < 2; ++r) {
         const int j = 2 * i + r;
         const double chi = w.seat_u[r][i] - w.sleeper_seat_u[j];
         const double chi_dot = w.seat_v[r][i] - w.sleeper_seat_v[j];
-        const double spring = pad.series_spring(chi, r0);
-        w.pad_spring[j] = spring;
-        w.pad_force[j] = spring + pad.damping * chi_dot;
+        contact::SeriesPad p = linear;
+        if (pad.curve) p = contact::series_pad(pad, chi, r0);
+        else p.spring = p.stiffness * chi;
+        w.pad_spring[j] = p.spring;
+        w.pad_force[j] = p.spring + p.damping * chi_dot;
+        w.pad_k[j] = p.stiffness;
       }
     }
+    w.pad_cross.setZero();
+    for (const Model::PadPair& pp : m.pad_pairs) {
+      for (int r = 0; r < 2; ++r) {
+        const int a = 2 * pp.i + r, b = 2 * pp.j + r;
+        w.pad_cross[a] -= w.pad_k[a] * pp.r * w.pad_spring[b];
+        w.pad_cross[b] -= w.pad_k[b] * pp.r * w.pad_spring[a];
+      }
+    }
+    w.pad_spring += w.pad_cross;
+    w.pad_force += w.pad_cross;
     // rails: one column-major matrix-vector product per rail
     for (int i = 0; i < ns; ++i) {
       w.pad_rail[0][i] = w.pad_force[2 * i];
@@ -64,7 +88,28 @@ class Railpads final : public Element {
       for (int r = 0; r < 2; ++r) {
         const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(i)};
         const ModalPoint seat = sleeper_point(m, i, type.seat.row(r).transpose());
-        k.add_spring(rail, seat, m.sleepers[i].pad.complex_stiffness(omega, lin.pad_tangent[2 * i + r]));
+        k.add_spring(rail, seat, lin.pads[2 * i + r].complex_stiffness(omega));
+      }
+    }
+    // The pad-to-pad cross terms, S_i −= k_s,i r_ij k_s,j χ_j (and j, i), from the energy
+    // (1/2) Σ k_s χ² − Σ_pairs k_s,i k_s,j r_ij χ_i χ_j: K −= k_s,i k_s,j r_ij (d_i d_jᵀ + d_j d_iᵀ), d = rail − seat.
+    // Springs only, as in the time domain.
+    for (const Model::PadPair& pp : m.pad_pairs) {
+      for (int r = 0; r < 2; ++r) {
+        Eigen::VectorXd d[2];
+        const int js[2] = {pp.i, pp.j};
+        for (int e = 0; e < 2; ++e) {
+          const int i = js[e];
+          const SleeperType& type = m.sleeper_types[m.sleepers[i].type];
+          const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(i)};
+          d[e] = k.vector(rail) - k.vector(sleeper_point(m, i, type.seat.row(r).transpose()));
+        }
+        const double c = lin.pads[2 * pp.i + r].stiffness * lin.pads[2 * pp.j + r].stiffness * pp.r;
+        Eigen::MatrixXcd& km = k.matrix();
+        for (Eigen::Index a = 0; a < d[0].size(); ++a) {
+          if (d[0][a] == 0.0 && d[1][a] == 0.0) continue;
+          for (Eigen::Index b = 0; b < d[0].size(); ++b) km(a, b) -= c * (d[0][a] * d[1][b] + d[1][a] * d[0][b]);
+        }
       }
     }
   }
@@ -88,8 +133,13 @@ class Railpads final : public Element {
     for (int i = 0; i < m.num_sleepers(); ++i) {
       const SleeperSite& site = m.sleepers[i];
       const SleeperType& type = m.sleeper_types[site.type];
+      const auto q = x.segment(m.layout.sleeper_q() + site.q_offset, type.size());
       const auto v = x.segment(m.layout.sleeper_v() + site.q_offset, type.size());
-      for (int r = 0; r < 2; ++r) p += site.pad.dissipated_power(w.seat_v[r][i] - type.seat.row(r).dot(v));
+      for (int r = 0; r < 2; ++r) {  // c_s χ̇², c_s at the pad's compression
+        const double chi = w.seat_u[r][i] - type.seat.row(r).dot(q);
+        p += contact::series_pad(site.pad, chi, m.rail.residual_flexibility)
+                 .dissipated_power(w.seat_v[r][i] - type.seat.row(r).dot(v));
+      }
     }
     return p;
   }

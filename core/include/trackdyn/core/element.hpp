@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "trackdyn/contact/railpad.hpp"
 #include "trackdyn/core/state_layout.hpp"
 
 namespace trackdyn::core {
@@ -83,10 +84,10 @@ class DynamicStiffness {
 };
 
 /// What a linearisation about the track's self-weight state knows (receptance.hpp's self_weight_contact): the
-/// closed bed points and each rail seat's pad tangent in series with r0.
+/// closed bed points and each rail seat's pad law in series with r0 (k_s, c_s: contact::series_pad).
 struct Linearisation {
   std::vector<std::vector<bool>> closed;  ///< per sleeper and bed point: the ballast carries load
-  std::vector<double> pad_tangent;        ///< per rail seat (2 i + r) [N/m]
+  std::vector<contact::SeriesPad> pads;   ///< per rail seat (2 i + r)
 };
 
 class Element {
