@@ -50,10 +50,12 @@ Workspace::Workspace(const Model& m) {
 }
 
 // The substructures' kinematics (q' = v, their displacements at the elements' points, their weights as the first
-// modal forces), every element's forces, then the substructures' equations of motion (substructure.hpp).
+// modal forces), every element's forces (and their projection onto the modal forces), then the substructures'
+// equations of motion (substructure.hpp).
 void Rhs::operator()(const State& x, State& dxdt, double t) const {
   for (const auto& s : m_.substructures) s->kinematics(m_, s_, x, t, ws_, dxdt);
   for (const auto& e : m_.elements) e->add_forces(m_, s_, x, t, ws_, dxdt);
+  for (const auto& e : m_.elements) e->project_forces(m_, ws_);
   for (const auto& s : m_.substructures) s->dynamics(m_, s_, x, ws_, dxdt);
 }
 

@@ -23,7 +23,6 @@ class Railpads final : public Element {
   std::string name() const override { return "railpad"; }
 
   void add_forces(const Model& m, const Scenario&, const State&, double, Workspace& w, State&) const override {
-    const StateLayout& L = m.layout;
     const int ns = m.num_sleepers();
     const double r0 = m.rail.residual_flexibility;
     for (int i = 0; i < ns; ++i) {
@@ -56,6 +55,13 @@ class Railpads final : public Element {
     }
     w.pad_spring += w.pad_cross;
     w.pad_force += w.pad_cross;
+  }
+
+  // After the wheels have added their residual cross-term loads to the pads: the pad forces onto the rails and
+  // sleepers, one product per rail and per run of sleepers.
+  void project_forces(const Model& m, Workspace& w) const override {
+    const StateLayout& L = m.layout;
+    const int ns = m.num_sleepers();
     // rails: one column-major matrix-vector product per rail
     for (int i = 0; i < ns; ++i) {
       w.pad_rail[0][i] = w.pad_force[2 * i];

@@ -4,7 +4,8 @@
 //   u_w = u_m + r0 F − Σ r(d_j) S_j,  S_j = S_j0 + k_eff,j r(d_j) F
 //   => δ_c = δ_m + Σ r(d_j) S_j0,  δ + (r0 − Σ k_eff,j r(d_j)²) F(δ) = δ_c  (contact::WheelRailContact::series).
 // The contact force pushes the rail down at the wheel, f_rail += w(x_w) F; its residual deflection loads the
-// nearby pads by k_eff r(d) F, which this element adds to them (rail and sleeper side). It follows the railpads
+// nearby pads by k_eff r(d) F, which this element adds to their forces (the pads project them onto the rail and
+// sleeper after every element has run, Element::project_forces). It follows the railpads
 // in Model::elements: it reads their spring parts without the pad-to-pad cross terms, S_j0 = pad_spring −
 // pad_cross (railpads.cpp), as the law above is derived for them; those terms are the pads' own.
 #include <algorithm>
@@ -80,11 +81,7 @@ class WheelRailContacts final : public Element {
           const double ds = w.near_k[i - i0] * w.near_r[i - i0] * force;
           w.pad_spring[2 * i + r] += ds;
           w.pad_force[2 * i + r] += ds;
-          // the pad's extra force on the rail (up) and on its sleeper (down)
-          const SleeperSite& site = m.sleepers[i];
-          const SleeperType& type = m.sleeper_types[site.type];
-          f_rail.noalias() -= rail.seat_modes.col(i) * ds;
-          w.force.segment(L.sleeper_v() + site.q_offset, type.size()).noalias() += type.seat_tr.col(r) * ds;
+          // (the pads project their forces, this share included, onto the rail and sleeper afterwards)
           const double s_j = w.pad_spring[2 * i + r] - w.pad_cross[2 * i + r];
           u_res -= w.near_r[i - i0] * s_j;
           kernel_power -= s.speed * w.near_dr[i - i0] * force * s_j;

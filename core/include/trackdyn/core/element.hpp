@@ -2,7 +2,8 @@
 // Elements: what couples the substructures (rails, sleepers, the vehicle, the fixed ground). One class per kind
 // of element holds the laws of all its instances and supplies, to every algorithm that needs it:
 //   add_forces              the right-hand side: its forces into the substructures' modal force accumulators
-//                           (Workspace::force) and the rates of its own internal states;
+//                           (Workspace::force) and the rates of its own internal states; project_forces, after
+//                           every element's add_forces, for point forces another element may still change;
 //   stiffest_rate           the stability estimate: the largest rate its stiffest admissible tangent can give;
 //   add_dynamic_stiffness   the receptance: its linearised complex stiffness in the track's modal coordinates;
 //   stored_energy,
@@ -99,6 +100,10 @@ class Element {
   /// writes the rates of its internal states into dxdt. Allocation-free.
   virtual void add_forces(const Model& m, const Scenario& s, const State& x, double t, Workspace& ws,
                           State& dxdt) const = 0;
+  /// Called after every element's add_forces: projects point forces that another element may still have changed
+  /// onto the modal forces (the pads, which the wheels' residual cross terms load), in one product per body.
+  /// Nothing for an element that projected its forces in add_forces.
+  virtual void project_forces(const Model& /*m*/, Workspace& /*ws*/) const {}
   /// Its stiffest admissible tangent as a rate [1/s] (gaps closed, Hertz at the largest expected load, the
   /// steepest segment of a curve), measured against the modal masses at its points.
   virtual StiffestRate stiffest_rate(const Model& m, const Scenario& s) const = 0;
