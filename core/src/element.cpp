@@ -25,27 +25,48 @@ DynamicStiffness::DynamicStiffness(const StateLayout& layout) : row_(static_cast
   matrix_ = Eigen::MatrixXcd::Zero(n, n);
 }
 
-Eigen::VectorXd DynamicStiffness::vector(const ModalPoint& p) const {
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(size());
-  if (!p.ground())
-    for (Eigen::Index n = 0; n < p.phi.size(); ++n) out[row(p.q + static_cast<int>(n))] = p.phi[n];
-  return out;
+ModalPoint rail_seat_point(const Model& m, int sleeper, int rail) {
+  return {m.layout.rail_q(rail), m.layout.rail_v(rail), m.rail.seat_modes.col(sleeper)};
+}
+
+ModalPoint seat_point(const Model& m, int sleeper, int rail) {
+  const SleeperType& type = m.sleeper_types[m.sleepers[static_cast<std::size_t>(sleeper)].type];
+  return sleeper_point(m, sleeper, type.seat.row(rail).transpose());
+}
+
+void DynamicStiffness::add_outer(const ModalPoint& p, const ModalPoint& q, std::complex<double> c) {
+  if (p.ground() || q.ground()) return;  // each point's modes are contiguous rows
+  matrix_.block(row(p.q), row(q.q), p.phi.size(), q.phi.size()) +=
+      c * (p.phi * q.phi.transpose()).cast<std::complex<double>>();
 }
 
 void DynamicStiffness::add_spring(const ModalPoint& a, const ModalPoint& b, std::complex<double> kappa) {
-  // K += kappa d d^T with d = p_a − p_b, written block by block (each point's modes are contiguous rows)
+  // K += kappa d d^T, d = p_a − p_b
   const ModalPoint* pts[2] = {&a, &b};
   const double sign[2] = {1.0, -1.0};
-  for (int i = 0; i < 2; ++i) {
-    if (pts[i]->ground()) continue;
-    const int ri = row(pts[i]->q);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) add_outer(*pts[i], *pts[j], kappa * sign[i] * sign[j]);
+}
+
+void DynamicStiffness::add_coupling(const ModalPoint& a1, const ModalPoint& b1, const ModalPoint& a2,
+                                    const ModalPoint& b2, std::complex<double> c) {
+  const ModalPoint* p1[2] = {&a1, &b1};
+  const ModalPoint* p2[2] = {&a2, &b2};
+  const double sign[2] = {1.0, -1.0};
+  for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) {
-      if (pts[j]->ground()) continue;
-      const int rj = row(pts[j]->q);
-      matrix_.block(ri, rj, pts[i]->phi.size(), pts[j]->phi.size()) +=
-          (kappa * sign[i] * sign[j]) * (pts[i]->phi * pts[j]->phi.transpose()).cast<std::complex<double>>();
+      add_outer(*p1[i], *p2[j], c * sign[i] * sign[j]);
+      add_outer(*p2[j], *p1[i], c * sign[i] * sign[j]);
     }
-  }
+}
+
+std::complex<double> DynamicStiffness::dot(const ModalPoint& p, const Eigen::VectorXcd& v) const {
+  if (p.ground()) return 0.0;
+  return p.phi.cast<std::complex<double>>().dot(v.segment(row(p.q), p.phi.size()));  // (phi real: no conjugate)
+}
+
+void DynamicStiffness::add_force(const ModalPoint& p, std::complex<double> f, Eigen::VectorXcd& v) const {
+  if (!p.ground()) v.segment(row(p.q), p.phi.size()) += f * p.phi.cast<std::complex<double>>();
 }
 
 ElementList builtin_elements() { return {make_railpads(), make_wheel_rail_contacts(), make_support_stacks()}; }

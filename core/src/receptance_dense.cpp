@@ -24,35 +24,32 @@ std::complex<double> PointReceptance::assembled(double frequency) const {
   for (const auto& sub : m.substructures) sub->add_dynamic_stiffness(m, w, k);
   for (const auto& el : m.elements) el->add_dynamic_stiffness(m, w, lin_, k);
 
+  // the force a_r at x, and the pads' springs loaded by the residual deflection rho_jr = r(d_j) a_r
   Eigen::VectorXcd load = Eigen::VectorXcd::Zero(k.size());
-  std::vector<Eigen::VectorXd> d;  // per pad (2 j + r): p_rail − p_seat in K's rows
-  d.reserve(static_cast<std::size_t>(2 * m.num_sleepers()));
-  for (int j = 0; j < m.num_sleepers(); ++j) {
-    const SleeperType& type = m.sleeper_types[m.sleepers[j].type];
-    for (int r = 0; r < 2; ++r) {
-      const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(j)};
-      d.push_back(k.vector(rail) - k.vector(sleeper_point(m, j, type.seat.row(r).transpose())));
-      const double rho = cross_[j] * a_[r];
-      if (rho != 0.0) load -= (lin_.pads[static_cast<std::size_t>(2 * j + r)].stiffness * rho) * d.back().cast<Complex>();
-    }
-  }
-  Eigen::VectorXd px[2];
+  ModalPoint px[2];
   for (int r = 0; r < 2; ++r) {
-    px[r] = k.vector(rail_point(m, r, x_));
-    load += a_[r] * px[r].cast<Complex>();
+    px[r] = rail_point(m, r, x_);
+    k.add_force(px[r], a_[r], load);
   }
+  for (int j = 0; j < m.num_sleepers(); ++j)
+    for (int r = 0; r < 2; ++r) {
+      const double rho = cross_[j] * a_[r];
+      if (rho == 0.0) continue;
+      const double f = lin_.pads[static_cast<std::size_t>(2 * j + r)].stiffness * rho;  // pushes rail up, seat down
+      k.add_force(rail_seat_point(m, j, r), -f, load);
+      k.add_force(seat_point(m, j, r), f, load);
+    }
   const Eigen::VectorXcd q = k.matrix().partialPivLu().solve(load);
 
   Complex num = 0.0;
   double den = 0.0;
   for (int r = 0; r < 2; ++r) {
     if (a_[r] == 0.0) continue;
-    Complex u = px[r].cast<Complex>().dot(q) + a_[r] * r0_;  // (px real: dot's conjugation is harmless)
+    Complex u = k.dot(px[r], q) + a_[r] * r0_;
     for (int j = 0; j < m.num_sleepers(); ++j) {
       if (cross_[j] == 0.0) continue;
-      const std::size_t i = static_cast<std::size_t>(2 * j + r);
-      const Complex spring = lin_.pads[i].stiffness * (d[i].cast<Complex>().dot(q) + cross_[j] * a_[r]);
-      u -= cross_[j] * spring;
+      const Complex chi = k.dot(rail_seat_point(m, j, r), q) - k.dot(seat_point(m, j, r), q);
+      u -= cross_[j] * lin_.pads[static_cast<std::size_t>(2 * j + r)].stiffness * (chi + cross_[j] * a_[r]);
     }
     num += a_[r] * u;
     den += a_[r] * a_[r];

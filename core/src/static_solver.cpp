@@ -166,10 +166,9 @@ StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& w
       Scenario linear = scenario;
       linear.contact_override.clear();
       for (int k = 0; k < nw; ++k) linear.contact_override.push_back(scenario.contact(m, k).secant_at_load(f));
-      Workspace wl(m);
-      State trial = x;
+      State trial = x;  // (ws is only a buffer: the Hertz solve below overwrites it)
       try {
-        newton_static(m, linear, wl, trial, t, options);
+        newton_static(m, linear, ws, trial, t, options);
         x = trial;
       } catch (const NumericalError&) {
         // keep x: the Hertz solve below starts cold and reports its own failure

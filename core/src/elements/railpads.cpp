@@ -89,35 +89,18 @@ class Railpads final : public Element {
 
   void add_dynamic_stiffness(const Model& m, double omega, const Linearisation& lin,
                              DynamicStiffness& k) const override {
-    for (int i = 0; i < m.num_sleepers(); ++i) {
-      const SleeperType& type = m.sleeper_types[m.sleepers[i].type];
-      for (int r = 0; r < 2; ++r) {
-        const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(i)};
-        const ModalPoint seat = sleeper_point(m, i, type.seat.row(r).transpose());
-        k.add_spring(rail, seat, lin.pads[2 * i + r].complex_stiffness(omega));
-      }
-    }
+    for (int i = 0; i < m.num_sleepers(); ++i)
+      for (int r = 0; r < 2; ++r)
+        k.add_spring(rail_seat_point(m, i, r), seat_point(m, i, r), lin.pads[2 * i + r].complex_stiffness(omega));
     // The pad-to-pad cross terms, S_i −= k_s,i r_ij k_s,j χ_j (and j, i), from the energy
     // (1/2) Σ k_s χ² − Σ_pairs k_s,i k_s,j r_ij χ_i χ_j: K −= k_s,i k_s,j r_ij (d_i d_jᵀ + d_j d_iᵀ), d = rail − seat.
     // Springs only, as in the time domain.
-    for (const Model::PadPair& pp : m.pad_pairs) {
+    for (const Model::PadPair& pp : m.pad_pairs)
       for (int r = 0; r < 2; ++r) {
-        Eigen::VectorXd d[2];
-        const int js[2] = {pp.i, pp.j};
-        for (int e = 0; e < 2; ++e) {
-          const int i = js[e];
-          const SleeperType& type = m.sleeper_types[m.sleepers[i].type];
-          const ModalPoint rail{m.layout.rail_q(r), m.layout.rail_v(r), m.rail.seat_modes.col(i)};
-          d[e] = k.vector(rail) - k.vector(sleeper_point(m, i, type.seat.row(r).transpose()));
-        }
         const double c = lin.pads[2 * pp.i + r].stiffness * lin.pads[2 * pp.j + r].stiffness * pp.r;
-        Eigen::MatrixXcd& km = k.matrix();
-        for (Eigen::Index a = 0; a < d[0].size(); ++a) {
-          if (d[0][a] == 0.0 && d[1][a] == 0.0) continue;
-          for (Eigen::Index b = 0; b < d[0].size(); ++b) km(a, b) -= c * (d[0][a] * d[1][b] + d[1][a] * d[0][b]);
-        }
+        k.add_coupling(rail_seat_point(m, pp.i, r), seat_point(m, pp.i, r), rail_seat_point(m, pp.j, r),
+                       seat_point(m, pp.j, r), -c);
       }
-    }
   }
 
   // Linear pads and the residual springs form a linear network driven by the modal compressions χ_m and δ_m:

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "../builtin_parts.hpp"
+#include "trackdyn/contact/railpad.hpp"
 #include "trackdyn/core/rhs.hpp"
 #include "trackdyn/vehicle/statics.hpp"
 
@@ -106,7 +107,7 @@ class WheelRailContacts final : public Element {
     for (int k = 0; k < m.num_wheelsets(); ++k) {
       const double f = std::max(loads[2 * k], 1.0);
       const double kc = s.contact(m, k).stiffness_at_load(f);
-      const double k_series = kc / (1.0 + kc * m.rail.residual_flexibility);
+      const double k_series = contact::series_stiffness(kc, m.rail.residual_flexibility);
       const double mw = m.vehicle->mass()[m.vehicle->body_dofs(m.vehicle->wheelset_body(k)).bounce];
       const double rho = std::sqrt(k_series / (0.5 * mw));
       if (rho > out.rho) out = {rho, "wheel on the contact spring"};

@@ -56,6 +56,9 @@ struct ModalPoint {
 /// The modal point of rail r at x, and of a sleeper's modal block at mode values phi (model.hpp's Model).
 ModalPoint rail_point(const Model& m, int rail, double x);
 ModalPoint sleeper_point(const Model& m, int sleeper, const Eigen::VectorXd& phi);
+/// The two ends of the pad at sleeper i, rail r: the rail above the seat (its precomputed seat modes) and the seat.
+ModalPoint rail_seat_point(const Model& m, int sleeper, int rail);
+ModalPoint seat_point(const Model& m, int sleeper, int rail);
 
 /// The largest rate an element gives the explicit integrator [1/s] and what sets it (for `check`).
 struct StiffestRate {
@@ -74,12 +77,20 @@ class DynamicStiffness {
   /// K += kappa (p_a − p_b)(p_a − p_b)^T: a spring of complex stiffness kappa [N/m] between two points (either may
   /// be the ground).
   void add_spring(const ModalPoint& a, const ModalPoint& b, std::complex<double> kappa);
+  /// K += c (d_1 d_2^T + d_2 d_1^T), d_1 = p_a1 − p_b1, d_2 = p_a2 − p_b2: a symmetric coupling between two
+  /// springs' compressions (the pad-to-pad residual cross terms).
+  void add_coupling(const ModalPoint& a1, const ModalPoint& b1, const ModalPoint& a2, const ModalPoint& b2,
+                    std::complex<double> c);
   Eigen::MatrixXcd& matrix() { return matrix_; }
   const Eigen::MatrixXcd& matrix() const { return matrix_; }
-  /// p as a vector of this matrix's rows (zero for the ground).
-  Eigen::VectorXd vector(const ModalPoint& p) const;
+  /// p^T v for v indexed by this matrix's rows (0 for the ground): the displacement at p of a solution v.
+  std::complex<double> dot(const ModalPoint& p, const Eigen::VectorXcd& v) const;
+  /// v += f p: a force f at p into a load vector indexed by this matrix's rows.
+  void add_force(const ModalPoint& p, std::complex<double> f, Eigen::VectorXcd& v) const;
 
  private:
+  /// K += c p q^T on the rows of p and the columns of q (nothing when either is the ground).
+  void add_outer(const ModalPoint& p, const ModalPoint& q, std::complex<double> c);
   std::vector<int> row_;
   Eigen::MatrixXcd matrix_;
 };
