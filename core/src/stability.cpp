@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -31,6 +32,7 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
   }
   e.h_rho = h * e.rho;
   e.h_omega = h * e.omega_max;
+  e.h_max = e.rho > 0 ? kRk4StabilityLimit / e.rho : std::numeric_limits<double>::infinity();
   return e;
 }
 
@@ -46,7 +48,7 @@ void require_stable_step(const Case& c, const Model& m, const Scenario& scenario
   if (c.simulation.analysis != Analysis::dynamic || c.simulation.integrator != Integrator::rk4) return;
   const StabilityEstimate est = estimate_stability(m, scenario, c.simulation.time_step);
   if (est.h_rho <= kRk4StabilityLimit) return;
-  const double h_max = kRk4StabilityLimit / est.rho;
+  const double h_max = est.h_max;
   throw InputError({{c.path, 0, 0, "simulation.time_step",
                      "rk4 step too large: h*rho = " + three_digits(est.h_rho) + " > " +
                          units::format_number(kRk4StabilityLimit) + " (set by the " + est.source +

@@ -18,6 +18,7 @@ struct StabilityEstimate {
   std::string source;    ///< which element sets rho
   double omega_max = 0;  ///< highest modal frequency [rad/s]
   double h_rho = 0, h_omega = 0;
+  double h_max = 0;      ///< the largest rk4 step the estimate accepts [s] (what time_step = "auto" starts from)
 };
 
 /// Bounds from: the highest rail and sleeper modes; the interface-node rates (k_u + k_b)/(c_u + c_b); the
