@@ -3,6 +3,7 @@ add_library(trackdyn_core
   src/state_layout.cpp
   src/residual_flexibility.cpp
   src/rhs.cpp
+  src/seat_kernels.cpp
   src/element.cpp
   src/elements/railpads.cpp
   src/elements/support_stacks.cpp

@@ -30,42 +30,6 @@ std::vector<std::string> SupportPoint::validate() const {
   return problems;
 }
 
-SupportResponse evaluate(const SupportPoint& p, double z_s, double zdot_s, double z_n) {
-  SupportResponse r;
-  const bool bilateral = p.bilateral();
-  if (!p.has_usp) {
-    const double f = p.k_ballast * (z_s - p.gap) + p.c_ballast * zdot_s;
-    if (bilateral) {
-      r.force = f;
-      r.in_contact = true;
-    } else if (z_s > p.gap && f > 0.0) {
-      r.force = f;
-      r.in_contact = true;
-    }
-    return r;
-  }
-  if (!p.node_is_state()) {  // c_u = c_b = 0: series springs, node algebraic
-    if (bilateral || z_s > p.gap) {
-      r.force = p.k_usp * p.k_ballast / (p.k_usp + p.k_ballast) * (z_s - p.gap);
-      r.in_contact = true;
-    }
-    return r;
-  }
-  const double spring_u = p.k_usp * (z_s - z_n);
-  const double spring_b = p.k_ballast * (z_n - p.gap);
-  const double rate_closed = (spring_u + p.c_usp * zdot_s - spring_b) / (p.c_usp + p.c_ballast);
-  const double f_ballast = spring_b + p.c_ballast * rate_closed;
-  if (bilateral || (z_n > p.gap && f_ballast >= 0.0)) {
-    r.node_rate = rate_closed;
-    r.in_contact = true;
-    r.force = f_ballast;  // = F_u: the massless node is in equilibrium
-  } else {
-    r.node_rate = zdot_s + p.k_usp / p.c_usp * (z_s - z_n);
-    r.force = 0.0;  // F_u = k_u (z_s − z_n) + c_u (ż_s − ż_n) = 0 by the open node equation
-  }
-  return r;
-}
-
 double static_force(const SupportPoint& p, double z_s, double* tangent) {
   const double k_eq =
       p.has_usp ? p.k_usp * p.k_ballast / (p.k_usp + p.k_ballast) : p.k_ballast;

@@ -11,7 +11,6 @@ Workspace::Workspace(const Model& m) {
   for (int r = 0; r < 2; ++r) {
     scratch_fill(seat_u[r], ns);
     scratch_fill(seat_v[r], ns);
-    scratch_fill(pad_rail[r], ns);
   }
   scratch_fill(sleeper_seat_u, 2 * ns);
   scratch_fill(sleeper_seat_v, 2 * ns);

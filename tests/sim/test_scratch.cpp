@@ -107,7 +107,6 @@ TEST_CASE("a fresh workspace holds the initial value; one right-hand side writes
   for (int r = 0; r < 2; ++r) {
     CHECK(ws.seat_u[r].allFinite());
     CHECK(ws.seat_v[r].allFinite());
-    CHECK(ws.pad_rail[r].allFinite());
   }
   CHECK(ws.sleeper_seat_u.allFinite());
   CHECK(ws.sleeper_seat_v.allFinite());

@@ -10,6 +10,7 @@
 
 #include "../builtin_parts.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "../seat_kernels.hpp"
 
 namespace trackdyn::core {
 
@@ -61,13 +62,9 @@ class Railpads final : public Element {
   // sleepers, one product per rail and per run of sleepers.
   void project_forces(const Model& m, Workspace& w) const override {
     const StateLayout& L = m.layout;
-    const int ns = m.num_sleepers();
-    // rails: one column-major matrix-vector product per rail
-    for (int i = 0; i < ns; ++i) {
-      w.pad_rail[0][i] = w.pad_force[2 * i];
-      w.pad_rail[1][i] = w.pad_force[2 * i + 1];
-    }
-    for (int r = 0; r < 2; ++r) w.force.segment(L.rail_v(r), m.rail.size()).noalias() -= m.rail.seat_modes * w.pad_rail[r];
+    // rails: both at once (seat_kernels.hpp)
+    subtract_seat_forces(m.rail.seat_modes, w.pad_force.data(), w.force.data() + L.rail_v(0),
+                         w.force.data() + L.rail_v(1));
     // sleepers: one product per run of one type
     for (const SleeperRun& run : w.sleeper_runs) {
       const SleeperType& type = m.sleeper_types[run.type];

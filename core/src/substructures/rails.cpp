@@ -5,52 +5,11 @@
 #include <cmath>
 
 #include "trackdyn/core/rhs.hpp"
+#include "../seat_kernels.hpp"
 
 namespace trackdyn::core {
 
 namespace {
-
-/// out(c, i) = sum_n x_c(n) w(n, i) for the four vectors x_c (q0, v0, q1, v1, each of length n, wherever the
-/// layout puts them) and every column i of w (n x ns): the rail at every seat. Two seats per pass over x, eight
-/// 4-wide accumulators (one per seat and column), so each loaded packet of the seat modes and of the state serves
-/// several independent sums; Eigen's own GEMM would repack w on every call and its matrix-vector product reads x
-/// once per seat.
-void seat_products(const double* const (&xc)[4], int n, const Eigen::MatrixXd& w, Eigen::MatrixXd& out) {
-  using Eigen::Array4d;
-  using Eigen::Map;
-  const int ns = static_cast<int>(w.cols());
-  const int n4 = n / 4 * 4;
-  int i = 0;
-  for (; i + 1 < ns; i += 2) {
-    const double* wa = w.col(i).data();
-    const double* wb = w.col(i + 1).data();
-    Array4d a[4], b[4];
-    for (int c = 0; c < 4; ++c) {
-      a[c].setZero();
-      b[c].setZero();
-    }
-    for (int k = 0; k < n4; k += 4) {
-      const Array4d pa = Map<const Array4d>(wa + k);
-      const Array4d pb = Map<const Array4d>(wb + k);
-      for (int c = 0; c < 4; ++c) {
-        const Array4d pc = Map<const Array4d>(xc[c] + k);
-        a[c] += pa * pc;
-        b[c] += pb * pc;
-      }
-    }
-    for (int c = 0; c < 4; ++c) {
-      double sa = a[c].sum(), sb = b[c].sum();
-      for (int k = n4; k < n; ++k) {
-        sa += wa[k] * xc[c][k];
-        sb += wb[k] * xc[c][k];
-      }
-      out(c, i) = sa;
-      out(c, i + 1) = sb;
-    }
-  }
-  if (i < ns)
-    for (int c = 0; c < 4; ++c) out(c, i) = Map<const Eigen::VectorXd>(xc[c], n).dot(w.col(i));
-}
 
 class Rails final : public Substructure {
  public:
@@ -64,7 +23,7 @@ class Rails final : public Substructure {
     // seat_modes for all four (seat_products).
     const double* const blocks[4] = {x.data() + L.rail_q(0), x.data() + L.rail_v(0), x.data() + L.rail_q(1),
                                      x.data() + L.rail_v(1)};
-    seat_products(blocks, nr, m.rail.seat_modes, w.seat_uv);
+    seat_products(blocks, m.rail.seat_modes, w.seat_uv);
     for (int r = 0; r < 2; ++r) {
       dxdt.segment(L.rail_q(r), nr) = x.segment(L.rail_v(r), nr);
       w.seat_u[r] = w.seat_uv.row(2 * r).transpose();

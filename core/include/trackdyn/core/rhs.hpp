@@ -35,7 +35,6 @@ struct Workspace {
   Eigen::VectorXd pad_spring;            ///< spring part of pad_force [N] (2 i + r)
   Eigen::VectorXd pad_k;                 ///< scratch: the pads' series stiffness k_s [N/m] (2 i + r)
   Eigen::VectorXd pad_cross;             ///< scratch: the pad-to-pad cross terms of pad_spring [N] (2 i + r)
-  Eigen::VectorXd pad_rail[2];           ///< scratch: pad_force of rail r, contiguous (ns)
   Eigen::VectorXd near_r, near_dr, near_k;  ///< scratch: one wheel's neighbouring pads: r(d), r'(d), k_eff
   Eigen::VectorXd bed_force;             ///< [N] at every bed point (sleeper-major)
   Eigen::VectorXd ballast_force;         ///< [N] total per sleeper
