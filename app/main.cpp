@@ -27,6 +27,8 @@
 #include "trackdyn/core/rhs.hpp"
 #include "trackdyn/core/simulation.hpp"
 #include "trackdyn/core/stability.hpp"
+#include "trackdyn/core/time_step.hpp"
+#include "trackdyn/core/units.hpp"
 #include "trackdyn/core/version.hpp"
 
 namespace trackdyn::app {
@@ -128,8 +130,11 @@ json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 // The text report goes to `os` (std::cout, or nowhere with --json); the same values go into `j`, which --json
 // prints. Values in `j` are SI, the unit in the key's name.
 int cmd_check(const CaseArgs& a) {
-  const Case c = read_case(a.case_path, a.sets);
-  const BuiltModel b = build_model(c);
+  const Case given = read_case(a.case_path, a.sets);
+  const BuiltModel b = build_model(given);
+  // the step `run` takes: the fixed time_step, or "auto" resolved on the model (time_step.hpp)
+  const StepChoice step = choose_time_step(given, b.model, b.scenario);
+  const Case c = with_time_step(given, step);
   const Model& m = b.model;
   const StabilityEstimate est = estimate_stability(m, b.scenario, c.simulation.time_step);
   std::ostream nowhere(nullptr);
@@ -260,6 +265,20 @@ int cmd_check(const CaseArgs& a) {
     run["duration_s"] = duration;
     run["steps"] = steps;
     run["time_step_s"] = c.simulation.time_step;
+    run["time_step_auto"] = step.automatic;
+    run["time_step_source"] = step.source;
+    run["h_stable_s"] = num(step.h_stable);
+    run["h_acc_s"] = num(step.h_acc);
+    json terms = json::array();
+    for (const StepTerm& t : step.terms) terms.push_back({{"what", t.what}, {"frequency_hz", t.frequency}});
+    run["time_step_terms"] = terms;
+    os << "\nStep: " << c.simulation.time_step * 1e6 << " us, "
+       << (step.automatic ? "auto = min(0.8 h_stable, h_acc), set by " : "") << step.source << "; 0.8 h_stable = "
+       << step.h_stable * 1e6 << " us, h_acc = " << step.h_acc * 1e6 << " us (20 steps per period of";
+    if (step.terms.empty()) os << " nothing";
+    for (std::size_t i = 0; i < step.terms.size(); ++i)
+      os << (i ? ";" : "") << " " << step.terms[i].what << " " << step.terms[i].frequency << " Hz";
+    os << ")";
   }
   j["run"] = run;
   os << "\nSummary window: " << b.info.window_start << " .. " << b.info.window_end
@@ -371,7 +390,9 @@ int cmd_run(const CaseArgs& a) {
   const int nw = static_cast<int>(s.static_force.size() / 2);
   // Only a complete run takes the final path; an interrupted one stays OUT.part (docs/outputs.md).
   std::cout << "Wrote " << (s.status == "complete" ? opt.output : core::writing_path(opt.output)) << " ("
-            << s.status << ", " << s.steps << " steps, " << std::fixed << std::setprecision(2) << s.wall_seconds
+            << s.status << ", " << s.steps << " steps"
+            << (s.time_step > 0 ? " of " + units::format_number(s.time_step * 1e6) + " us" : std::string()) << ", "
+            << std::fixed << std::setprecision(2) << s.wall_seconds
             << " s)\n";
   std::cout << "wheelset rail  static [kN]  max [kN]  min [kN]  overload  unload  no contact [ms]\n";
   std::string outside;  // wheelsets that never entered the window: their extremes are missing (NaN)

@@ -15,6 +15,7 @@ add_library(trackdyn_core
   src/filter.cpp
   src/simulation.cpp
   src/stability.cpp
+  src/time_step.cpp
   src/receptance.cpp
   src/receptance_dense.cpp
 )

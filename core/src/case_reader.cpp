@@ -598,26 +598,23 @@ SimulationSettings read_simulation(Tab t) {
                            short_number(s.speed * 3.6) + " km/h");
   s.integrator = t.choice("integrator", {Integrator::rk4, Integrator::dopri5, Integrator::rkf78},
                           Integrator::rk4);
-  s.time_step = t.quantity("time_step", kTime, s.time_step);
-  t.positive("time_step", s.time_step, kTime);
+  // "auto" (the default): h_auto = min(0.8 h_stable, h_acc), chosen once the model is built (time_step.hpp)
+  const std::optional<double> step = t.quantity_opt("time_step", kTime, "auto");
+  s.auto_step = !t.has("time_step") || (!step && !t.reported("time_step"));
+  if (!t.has("time_step")) t.put_string("time_step", "auto");
+  if (step) {
+    s.time_step = *step;
+    t.positive("time_step", s.time_step, kTime);
+  }
+  s.resolve_rail_modes = t.boolean("resolve_rail_modes", s.resolve_rail_modes);
   s.abs_tolerance = t.quantity("abs_tolerance", kDimensionless, s.abs_tolerance);
   t.positive("abs_tolerance", s.abs_tolerance, kDimensionless);
   s.rel_tolerance = t.quantity("rel_tolerance", kDimensionless, s.rel_tolerance);
   t.positive("rel_tolerance", s.rel_tolerance, kDimensionless);
   s.output_rate = t.quantity("output_rate", kFrequency, s.output_rate);
   t.positive("output_rate", s.output_rate, kFrequency);
-  // SPEC §3: rk4 samples at t_k = t0 + k/output_rate must fall on steps: 1/(h·rate) an integer n
-  // >= 1.
-  if (s.integrator == Integrator::rk4 && s.time_step > 0.0 && s.output_rate > 0.0) {
-    const double n = 1.0 / (s.time_step * s.output_rate);
-    constexpr double kStepRatioTolerance =
-        1e-9;  // h and the rate are decimal inputs; their product rounds
-    if (n < 1.0 - kStepRatioTolerance || std::abs(n - std::round(n)) > kStepRatioTolerance * n)
-      t.problem(t.has("output_rate") ? "output_rate" : "time_step",
-                "rk4 needs time_step x output_rate = 1/integer, got " + format_number(s.time_step) +
-                    " s x " + format_number(s.output_rate) +
-                    " Hz = " + format_number(s.time_step * s.output_rate));
-  }
+  // Samples come from each step's cubic Hermite interpolant (simulation.cpp), so the step need not divide
+  // 1 / output_rate (the old rule "time_step x output_rate = 1/integer" is gone).
   s.start = t.quantity_opt("start", kLength, "auto");
   s.end = t.quantity_opt("end", kLength, "auto");
   if (!t.has("start")) t.put_string("start", "auto");

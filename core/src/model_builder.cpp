@@ -381,7 +381,10 @@ SizeEstimate estimate_size(const Case& c) {
     const double duration = (c.simulation.end.value_or(length - c.track.end_clearance) -
                              c.simulation.start.value_or(c.track.end_clearance)) /
                             c.simulation.speed;
-    e.steps = std::ceil(std::max(duration, 0.0) / c.simulation.time_step);
+    // time_step = "auto" is chosen once the model is built (time_step.hpp); it is counted here at 10 us, the old
+    // default, below the h_auto of every bundled case
+    const double h = c.simulation.time_step > 0.0 ? c.simulation.time_step : 10e-6;
+    e.steps = std::ceil(std::max(duration, 0.0) / h);
     e.samples = std::floor(std::max(duration, 0.0) * c.simulation.output_rate) + 1.0;
   } else {
     const double span = c.simulation.end.value_or(length - c.track.end_clearance) -

@@ -18,9 +18,11 @@
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/filter.hpp"
 #include "trackdyn/core/h5_writer.hpp"
+#include "trackdyn/core/hermite.hpp"
 #include "trackdyn/core/scratch.hpp"
 #include "trackdyn/core/stability.hpp"
 #include "trackdyn/core/static_solver.hpp"
+#include "trackdyn/core/time_step.hpp"
 #include "trackdyn/core/version.hpp"
 
 namespace trackdyn::core {
@@ -137,7 +139,8 @@ class Recorder {
   Eigen::VectorXd dpsi_;
 };
 
-/// Extremes over every accepted step while the wheelset is inside the window (SPEC §3 "Summary metrics").
+/// Extremes over every accepted step, and every sample between step ends, while the wheelset is inside the window
+/// (SPEC §3 "Summary metrics").
 class SummaryTracker {
  public:
   SummaryTracker(const Model& m, double w0, double w1) : m_(m), w0_(w0), w1_(w1) {
@@ -149,35 +152,11 @@ class SummaryTracker {
     s_.window_start = w0;
     s_.window_end = w1;
   }
-  void update(double dt, const Workspace& ws) {
-    bool any = false;
-    for (int k = 0; k < m_.num_wheelsets(); ++k) {
-      const double x = ws.wheel_x[k];
-      if (x < w0_ || x > w1_) continue;
-      any = true;
-      for (int r = 0; r < 2; ++r) {
-        const int j = 2 * k + r;
-        const double f = ws.contact_force[j];
-        s_.in_window[j] += 1.0;
-        s_.max_force[j] = std::max(s_.max_force[j], f);
-        s_.min_force[j] = std::min(s_.min_force[j], f);
-        if (f <= 0.0) s_.loss_of_contact[j] += dt;
-        s_.max_rail_displacement = std::max(s_.max_rail_displacement, ws.rail_u_wheel[j]);
-      }
-    }
-    if (!any) return;
-    for (int i = 0; i < m_.num_sleepers(); ++i) {
-      for (int r = 0; r < 2; ++r)
-        if (ws.pad_force[2 * i + r] > s_.max_pad_force) {
-          s_.max_pad_force = ws.pad_force[2 * i + r];
-          s_.max_pad_force_sleeper = i + 1;
-        }
-      if (ws.ballast_force[i] > s_.max_ballast_force) {
-        s_.max_ballast_force = ws.ballast_force[i];
-        s_.max_ballast_force_sleeper = i + 1;
-      }
-    }
-  }
+  /// An accepted step's end: its forces count for the extremes, dt for the time without contact, one step for
+  /// in_window.
+  void update(double dt, const Workspace& ws) { observe(dt, ws, true); }
+  /// A sample between two step ends (forces at the step's interpolated state): it counts for the extremes only.
+  void sample(const Workspace& ws) { observe(0.0, ws, false); }
   RunSummary& summary() { return s_; }
   /// The extremes, with those of wheels that never entered the window missing (NaN) instead of +-inf.
   RunSummary result() const {
@@ -199,6 +178,36 @@ class SummaryTracker {
   }
 
  private:
+  void observe(double dt, const Workspace& ws, bool step) {
+    bool any = false;
+    for (int k = 0; k < m_.num_wheelsets(); ++k) {
+      const double x = ws.wheel_x[k];
+      if (x < w0_ || x > w1_) continue;
+      any = true;
+      for (int r = 0; r < 2; ++r) {
+        const int j = 2 * k + r;
+        const double f = ws.contact_force[j];
+        if (step) s_.in_window[j] += 1.0;
+        s_.max_force[j] = std::max(s_.max_force[j], f);
+        s_.min_force[j] = std::min(s_.min_force[j], f);
+        if (f <= 0.0 && step) s_.loss_of_contact[j] += dt;
+        s_.max_rail_displacement = std::max(s_.max_rail_displacement, ws.rail_u_wheel[j]);
+      }
+    }
+    if (!any) return;
+    for (int i = 0; i < m_.num_sleepers(); ++i) {
+      for (int r = 0; r < 2; ++r)
+        if (ws.pad_force[2 * i + r] > s_.max_pad_force) {
+          s_.max_pad_force = ws.pad_force[2 * i + r];
+          s_.max_pad_force_sleeper = i + 1;
+        }
+      if (ws.ballast_force[i] > s_.max_ballast_force) {
+        s_.max_ballast_force = ws.ballast_force[i];
+        s_.max_ballast_force_sleeper = i + 1;
+      }
+    }
+  }
+
   const Model& m_;
   double w0_, w1_;
   RunSummary s_;
@@ -439,7 +448,8 @@ struct Run {
   Run(const Case& run_case, const RunOptions& run_options, const BuiltModel& built,
       std::chrono::steady_clock::time_point start)
       : c(run_case), options(run_options), m(built.model), info(built.info), scenario(built.scenario), ws(m),
-        rhs(m, scenario, ws), wall0(start), progress(run_options.progress),
+        rhs(m, scenario, ws), ws_sample(m), rhs_sample(m, scenario, ws_sample), wall0(start),
+        progress(run_options.progress),
         x(State::Zero(m.layout.size())), dxdt(m.layout.size()) {}
   Run(const Run&) = delete;  // rhs refers to this run's scenario and workspace
   Run& operator=(const Run&) = delete;
@@ -454,6 +464,8 @@ struct Run {
   Scenario scenario;  ///< the static analysis moves its start from one load position to the next
   Workspace ws;
   const Rhs rhs;
+  Workspace ws_sample;     ///< the forces at a sample between step ends (ws keeps the step's)
+  const Rhs rhs_sample;    ///< on ws_sample
   std::chrono::steady_clock::time_point wall0;
   bool progress;                     ///< a progress line on stderr: live on a terminal, else every tenth
   State x, dxdt;                     ///< the state and its rate; ws holds the forces at (x, t)
@@ -529,23 +541,42 @@ struct ForceSeries {
 };
 
 /// Fixed-step rk4 from t = 0 to the end, t = k h from the integer step count. The first stage of each step is
-/// the driver's own call, so the tracker sees the forces of every step; every 1/(h rate)-th step is a sample.
+/// the driver's own call, so the tracker sees the forces of every step end. Samples t_j = j / rate up to the last
+/// step end: one on a step end (|t_j - k h| <= 1e-6 h) takes that step's state and forces; one inside a step
+/// (t_{k-1}, t_k) takes the step's cubic Hermite interpolant of (x, dx/dt) at both ends (hermite.hpp), with dxdt
+/// and the forces of one RHS call there, and its forces count for the tracker's extremes too. So the step need
+/// not divide 1 / rate, and a step longer than the sample interval loses no sampled peak.
+/// sample(j, t_j, x, dxdt, ws) gets each sample.
 template <class Sample, class Stop>
 void run_rk4(Run& run, SummaryTracker& tracker, double duration, Sample&& sample, Stop&& stopped) {
   const double h = run.c.simulation.time_step;
   const double rate = run.c.simulation.output_rate;
-  const long per_sample = std::lround(1.0 / (h * rate));
   const long nsteps = static_cast<long>(std::ceil(duration / h - 1e-9));
+  const double on_step = 1e-6 * h;  // a sample time this close to a step end is that step end
   odeint::runge_kutta4<State, double, State, double, odeint::vector_space_algebra> stepper;
   const Rhs& rhs = run.rhs;
   auto system = [&rhs](const State& st, State& d, double t) { rhs(st, d, t); };
+  const Eigen::Index n = run.x.size();
+  State x0(n), f0(n), xs(n), fs(n);  // the previous step end; a sample inside the step
+  long j = 0;                        // the next sample
   for (long k = 0; k <= nsteps; ++k) {
     const double t = k * h;  // from the integer step count
     rhs(run.x, run.dxdt, t);
-    if (k % per_sample == 0) sample(k / per_sample, static_cast<double>(k / per_sample) / rate, run.x);
     tracker.update(h, run.ws);
+    for (double tj = j / rate; tj <= t + on_step; tj = ++j / rate) {
+      if (tj >= t - on_step) {
+        sample(j, tj, run.x, run.dxdt, run.ws);
+        continue;
+      }
+      hermite_interpolate(x0, f0, run.x, run.dxdt, h, (tj - (t - h)) / h, xs);
+      run.rhs_sample(xs, fs, tj);
+      tracker.sample(run.ws_sample);
+      sample(j, tj, xs, fs, run.ws_sample);
+    }
     if (k == nsteps) break;
     if (stopped()) { run.status = "partial"; break; }
+    x0 = run.x;
+    f0 = run.dxdt;
     stepper.do_step(system, run.x, run.dxdt, t, h);
     ++run.steps;
   }
@@ -583,12 +614,12 @@ void run_dynamic(Run& run, Recorder& rec, SummaryTracker& tracker) {
   const double rate = c.simulation.output_rate;
   const long nsamples = static_cast<long>(std::floor(duration * rate + 1e-9));
   ForceSeries series;
-  // One sample: t_k = k / rate from the integer k (SPEC §3); ws holds the forces at (x, t).
-  auto sample = [&](long k, double t, const State& xs) {
+  // One sample: t_k = k / rate from the integer k (SPEC §3); ws holds the forces at (xs, t), ds = dx/dt there.
+  auto sample = [&](long k, double t, const State& xs, const State& ds, const Workspace& ws) {
     check_finite(run.m, run.scenario, xs, t);
-    rec.record(t, xs, run.dxdt, run.ws);
-    for (int j = 0; j < 2 * nw; ++j) series.force.push_back(run.ws.contact_force[j]);
-    series.x.push_back(run.ws.wheel_x[0]);
+    rec.record(t, xs, ds, ws);
+    for (int j = 0; j < 2 * nw; ++j) series.force.push_back(ws.contact_force[j]);
+    series.x.push_back(ws.wheel_x[0]);
     if (run.progress && k % 200 == 0)
       progress_line(true, static_cast<double>(k) / std::max(1L, nsamples), run.elapsed());
   };
@@ -596,8 +627,9 @@ void run_dynamic(Run& run, Recorder& rec, SummaryTracker& tracker) {
   if (c.simulation.integrator == Integrator::rk4) {
     run_rk4(run, tracker, duration, sample, stopped);
   } else {
+    auto sample_here = [&](long k, double t, const State& xs) { sample(k, t, xs, run.dxdt, run.ws); };
     const AdaptiveResult r = integrate_adaptive(c, run.m, run.scenario, run.rhs, run.x_static, run.x, run.dxdt,
-                                                nsamples, duration, sample,
+                                                nsamples, duration, sample_here,
                                                 [&](double dt) { tracker.update(dt, run.ws); }, stopped);
     run.steps = r.steps;
     run.end_time = r.end_time;
@@ -622,6 +654,7 @@ RunSummary write_results(const Run& run, const SummaryTracker& tracker, H5Writer
   s.static_force = run.static_force;
   s.status = run.status;
   s.steps = run.steps;
+  if (run.c.simulation.analysis == Analysis::dynamic) s.time_step = run.c.simulation.time_step;
   s.wall_seconds = run.elapsed();
   if (h5) {
     const int nw = run.m.num_wheelsets();
@@ -638,15 +671,22 @@ RunSummary write_results(const Run& run, const SummaryTracker& tracker, H5Writer
 
 }  // namespace
 
-RunSummary run_case(const Case& c, const RunOptions& options) {
+RunSummary run_case(const Case& given, const RunOptions& options) {
   const auto wall0 = std::chrono::steady_clock::now();
-  const BuiltModel built = build_model(c);
+  const BuiltModel built = build_model(given);
+  // the step: a fixed time_step, or "auto" resolved on the built model (time_step.hpp)
+  const StepChoice step = choose_time_step(given, built.model, built.scenario);
+  const Case c = with_time_step(given, step);
   Run run(c, options, built, wall0);
 
   // Input the model reveals, checked before any file is written.
   require_stable_step(c, run.m, run.scenario);
 
   const std::unique_ptr<H5Writer> h5 = open_output(c, run.m, run.info, options);
+  if (h5 && c.simulation.analysis == Analysis::dynamic) {
+    h5->set_attribute("/", "time_step", c.simulation.time_step);
+    h5->set_attribute("/", "time_step_source", step.source);
+  }
   Recorder rec(h5.get(), run.m, run.scenario, run.info, c.simulation.analysis == Analysis::dynamic);
   {
     std::vector<std::string> names;

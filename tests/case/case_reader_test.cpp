@@ -27,7 +27,9 @@ TEST_CASE("case: every default of SPEC §4", "[unit][case]") {
   CHECK(s.analysis == Analysis::dynamic);
   CHECK(near(s.speed, 100.0 / 3.6));
   CHECK(s.integrator == Integrator::rk4);
-  CHECK(near(s.time_step, 10e-6));
+  CHECK(s.auto_step);  // time_step = "auto": chosen on the built model (time_step.hpp)
+  CHECK(s.time_step == 0.0);
+  CHECK_FALSE(s.resolve_rail_modes);
   CHECK(near(s.abs_tolerance, 1e-9));
   CHECK(near(s.rel_tolerance, 1e-7));
   CHECK(near(s.output_rate, 10e3));
@@ -307,16 +309,22 @@ set = { "section.a.usp" = { stiffness = "100 kN/mm", damping = "10 kNs/m" } }
              Contains("simulation.speed: expected a velocity [m/s], got \"5 kN\" [N]"));
 }
 
-TEST_CASE("case: rk4 needs time_step x output_rate = 1/integer", "[unit][case][input]") {
-  const std::string ok =
-      std::string(kMinimalCase) + "[simulation]\n";  // duplicate table: use overrides instead
-  (void)ok;
-  CHECK(read_error(kMinimalCase, {"simulation.time_step=\"20 us\"",
-                                  "simulation.output_rate=\"5 kHz\""}) == "(no error)");
-  CHECK_THAT(read_error(kMinimalCase, {"simulation.time_step=\"30 us\""}),
-             Contains("rk4 needs time_step x output_rate = 1/integer"));
-  CHECK(read_error(kMinimalCase, {"simulation.time_step=\"30 us\"",
-                                  "simulation.integrator=dopri5"}) == "(no error)");
+TEST_CASE("case: time_step is auto or a time, and need not divide the sample interval", "[unit][case][input]") {
+  // Samples come from each step's Hermite interpolant: the old rule time_step x output_rate = 1/integer is gone.
+  const Case odd = read_case_string(kMinimalCase, "x.toml", {"simulation.time_step=\"30 us\""});
+  CHECK_FALSE(odd.simulation.auto_step);
+  CHECK(near(odd.simulation.time_step, 30e-6));
+  CHECK(read_error(kMinimalCase, {"simulation.time_step=\"30 us\"", "simulation.output_rate=\"7 kHz\""}) ==
+        "(no error)");
+  CHECK(read_error(kMinimalCase, {"simulation.time_step=\"1 ms\"", "simulation.output_rate=\"10 kHz\""}) ==
+        "(no error)");
+  const Case automatic = read_case_string(kMinimalCase, "x.toml", {"simulation.time_step=\"auto\""});
+  CHECK(automatic.simulation.auto_step);
+  CHECK_THAT(automatic.resolved_source, Contains("time_step = 'auto'"));
+  CHECK_THAT(read_error(kMinimalCase, {"simulation.time_step=\"30\""}), Contains("simulation.time_step"));
+  CHECK_THAT(read_error(kMinimalCase, {"simulation.time_step=\"-1 us\""}),
+             Contains("simulation.time_step: expected > 0 s"));
+  CHECK_THAT(read_error(kMinimalCase, {"simulation.time_step=\"fast\""}), Contains("simulation.time_step"));
 }
 
 TEST_CASE("case: voids, probes and wheel defects are checked against the track",

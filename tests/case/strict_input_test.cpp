@@ -142,7 +142,8 @@ TEST_CASE("case keys: the reader's own catalogue gives each key's kind, default,
   const auto& pad = find("section[].pad.stiffness");
   CHECK(pad.type == "a stiffness [N/m]");
   CHECK(pad.range == "> 0 N/m");
-  CHECK(find("simulation.time_step").default_value == "1e-05 s");
+  CHECK(find("simulation.time_step").default_value == "\"auto\"");
+  CHECK(find("simulation.time_step").type == "a time [s] or \"auto\"");
   CHECK(find("section[].sleepers").required);
   CHECK(find("section[].sleepers").range == "1..100000");
   CHECK(find("simulation.integrator").type == "one of \"rk4\", \"dopri5\", \"rkf78\"");

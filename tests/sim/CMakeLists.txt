@@ -17,6 +17,7 @@ trackdyn_add_test(test_sim
 trackdyn_add_test(test_moving_fe SOURCES test_moving_fe.cpp LIBS trackdyn_core TIERS verification)
 trackdyn_add_test(test_static_analysis SOURCES test_static_analysis.cpp LIBS trackdyn_core TIERS verification)
 trackdyn_add_test(test_integrators SOURCES test_integrators.cpp LIBS trackdyn_core TIERS fast verification)
+trackdyn_add_test(test_hermite_sampling SOURCES test_hermite_sampling.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_receptance SOURCES test_receptance.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_rhs_alloc SOURCES test_rhs_alloc.cpp LIBS trackdyn_core)
 trackdyn_add_test(test_bad_runs SOURCES test_bad_runs.cpp LIBS trackdyn_core)

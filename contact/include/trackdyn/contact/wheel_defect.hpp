@@ -45,6 +45,7 @@ class WheelProfile {
   WheelProfile(std::vector<double> angle, std::vector<double> depth);
   double value(double theta) const;       ///< η [m]
   double derivative(double theta) const;  ///< dη/dθ [m/rad] of the segment holding θ
+  const std::vector<double>& angle() const { return angle_; }  ///< θ_i [rad]
 
  private:
   std::size_t segment(double theta, double& t0, double& t1, double& e0, double& e1) const;

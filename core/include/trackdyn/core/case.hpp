@@ -44,10 +44,14 @@ struct SimulationSettings {
   Analysis analysis = Analysis::dynamic;  ///< dynamic | static
   double speed = 0.0;  ///< [m/s], > 0; required for a dynamic analysis (0 for static)
   Integrator integrator = Integrator::rk4;
-  double time_step = 10e-6;     ///< rk4 step, initial step of adaptive ones [s], > 0
+  /// rk4 step, initial step of adaptive ones [s], > 0. With auto_step it is 0 until resolve_time_step()
+  /// (time_step.hpp) sets h_auto; every run and `check` resolve it first.
+  double time_step = 0.0;
+  bool auto_step = true;            ///< time_step = "auto" (the default)
+  bool resolve_rail_modes = false;  ///< "auto" also resolves the rail modes the stored series can hold
   double abs_tolerance = 1e-9;  ///< adaptive integrators, scaled state [-], > 0
   double rel_tolerance = 1e-7;  ///< [-], > 0
-  double output_rate = 10e3;    ///< [Hz], > 0; rk4: time_step × output_rate = 1/integer
+  double output_rate = 10e3;    ///< [Hz], > 0; samples from each step's Hermite interpolant (any step)
   std::optional<double> start;  ///< first wheelset at t = 0 [m]; nullopt = "auto"
   std::optional<double> end;    ///< first wheelset at the end [m], >= start; nullopt = "auto"
   double static_step = 0.15;    ///< static analysis: load-position step [m], > 0

@@ -35,6 +35,7 @@ struct RunSummary {
   int max_ballast_force_sleeper = 0;    ///< 1-based
   double window_start = 0, window_end = 0;  ///< [m]
   long steps = 0;
+  double time_step = 0;                 ///< the step taken [s] (time_step.hpp; 0 for a static analysis)
   double wall_seconds = 0;
 };
 

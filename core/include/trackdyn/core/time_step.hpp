@@ -1,0 +1,52 @@
+#pragma once
+// The rk4 step of a run (SPEC §3 "Integration", docs/case-format.md "Step"): a fixed simulation.time_step, or
+// "auto" (the default): h_auto = min(0.8 h_stable, h_acc).
+//   h_stable  estimate_stability(...).h_max, the largest step inside rk4's stability region (stability.hpp);
+//   h_acc     1 / (20 f_max): at least kStepsPerPeriod steps per period of the highest frequency f_max that the
+//             run's excitation or outputs contain, the largest of
+//             - v / l of the shortest wavelength l of an irregularity (a cosine dip's length; a profile's
+//               shortest sampled wavelength, twice its smallest point spacing) or wheel defect (a flat's length;
+//               a wheel profile's twice its smallest point spacing R dtheta);
+//             - the linearised contact resonance: the Hertz spring at the static wheel load, in series with the
+//               rail's residual flexibility r0, on the unsprung half-wheelset, sqrt(k / (m_w / 2)) / 2 pi;
+//             - the summary low-pass cut-off (summary.lowpass);
+//             - with simulation.resolve_rail_modes, the highest rail mode the stored series can hold,
+//               min(highest rail mode, output_rate / 2).
+// h_auto is rounded down to three significant digits.
+#include <string>
+#include <vector>
+
+#include "trackdyn/core/case.hpp"
+#include "trackdyn/core/model.hpp"
+#include "trackdyn/core/scenario.hpp"
+
+namespace trackdyn::core {
+
+/// Steps per period of the highest frequency of the run: rk4's phase error per period is about
+/// (2 pi / N)^5 N / 120 = 2.6e-4 at N = 20 (the 100 us step of BENCHMARKS.md's step study resolves the
+/// contact resonance of cases/transition.toml with about 30 steps per period).
+inline constexpr double kStepsPerPeriod = 20.0;
+/// h_auto stays this fraction of h_stable below the stability limit.
+inline constexpr double kStableFraction = 0.8;
+
+struct StepTerm {
+  std::string what;  ///< e.g. "contact resonance of wheelset 1", "cosine irregularity 1 (0.6 m)"
+  double frequency;  ///< [Hz]
+};
+
+struct StepChoice {
+  double h = 0.0;           ///< the step the run takes [s]
+  bool automatic = false;   ///< time_step = "auto"
+  double h_stable = 0.0;    ///< kStableFraction x estimate_stability().h_max [s] (infinite without a bound)
+  double h_acc = 0.0;       ///< 1 / (kStepsPerPeriod f_max) [s] (infinite without a frequency)
+  std::string source;       ///< what set h: "fixed", "stability (...)" or the highest frequency's term
+  std::vector<StepTerm> terms;  ///< every frequency considered, in the order above
+};
+
+/// The step of a dynamic run of c on its built model (a static analysis takes none: h = 0, source "static").
+StepChoice choose_time_step(const Case& c, const Model& m, const Scenario& s);
+
+/// c with simulation.time_step set to choice.h (what the run and `check` use).
+Case with_time_step(const Case& c, const StepChoice& choice);
+
+}  // namespace trackdyn::core

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""The automatic step's acceptance check (docs/case-format.md "Step"): every runnable bundled, study, bench and
+example case at time_step = "auto" and at half that step; prints a table of the case, h_auto, what set it and the
+largest difference of the summary contact-force extremes (every wheel, both rails, max and min) between the two
+runs relative to that wheel's static load. The acceptance is <= 0.2 %. Exit 1 when a case misses it.
+
+    step_check.py [TRACKDYN] [--only SUBSTRING] [--set KEY=VALUE ...]
+
+Long runs are shortened with simulation.start / end (the LONG table below, printed in the table's last column).
+Debian's interpreter: the python3 on PATH may lack h5py.
+"""
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+LIMIT = 2e-3  # 0.2 % of the static wheel load
+# Fragments (included by other cases, not runnable alone) and static analyses take no step.
+CASES = [
+    "cases/transition.toml",
+    "cases/transition_sweep.toml",
+    "cases/examples/one_eighth_car.toml",
+    "cases/bench/transition_120.toml",
+    "cases/studies/azizi/unsupported.toml",
+    "cases/studies/gorai/boxn.toml",
+    "cases/studies/gorai/lhb.toml",
+    "cases/studies/gorai/shs_train.toml",
+    "cases/studies/insa/insa2012.toml",
+    "cases/studies/lundqvist/hanging.toml",
+    "cases/studies/lundqvist/transition.toml",
+    "cases/studies/supertrack/wheelset_200.toml",
+]
+# Shortened runs (CPU is scarce): the stretch over the studies' features (voids, bridges, transitions).
+LONG = {
+    "cases/studies/gorai/boxn.toml": ['simulation.start="84 m"', 'simulation.end="100 m"'],
+    "cases/studies/gorai/lhb.toml": ['simulation.start="84 m"', 'simulation.end="100 m"'],
+    "cases/studies/gorai/shs_train.toml": ['simulation.end="80 m"'],
+}
+
+
+def run(td, case, sets, out):
+    args = [td, "run", str(ROOT / case), "-o", str(out), "--quiet"]
+    for s in sets:
+        args += ["--set", s]
+    r = subprocess.run(args, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"{case}: trackdyn exited {r.returncode}: {r.stderr.strip()}")
+    f = h5py.File(out, "r")
+    return f
+
+
+def main():
+    argv = sys.argv[1:]
+    td = str(ROOT / "build/app/trackdyn")
+    only, extra = None, []
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--only":
+            only = argv[i + 1]
+            i += 2
+        elif argv[i] == "--set":
+            extra.append(argv[i + 1])
+            i += 2
+        else:
+            td = argv[i]
+            i += 1
+    print("| case | h_auto [us] | set by | max abs diff / static, h vs h/2 | shortened |")
+    print("|---|---|---|---|---|")
+    worst = 0.0
+    with tempfile.TemporaryDirectory() as tmp:
+        for case in CASES:
+            if only and only not in case:
+                continue
+            sets = ['simulation.time_step="auto"'] + LONG.get(case, []) + extra
+            with run(td, case, sets, Path(tmp) / "a.h5") as f:
+                h = float(f.attrs["time_step"])
+                source = f.attrs["time_step_source"]
+                source = source.decode() if isinstance(source, bytes) else str(source)
+                static = f["/summary/static_force"][()]
+                ext_a = np.stack([f["/summary/max_force"][()], f["/summary/min_force"][()]])
+            half = sets + [f'simulation.time_step="{h / 2:.17g} s"']
+            with run(td, case, half, Path(tmp) / "b.h5") as f:
+                ext_b = np.stack([f["/summary/max_force"][()], f["/summary/min_force"][()]])
+            d = np.nanmax(np.abs(ext_a - ext_b) / static)
+            worst = max(worst, d)
+            print(f"| {case} | {h * 1e6:.4g} | {source} | {d:.2e} | {' '.join(LONG.get(case, [])) or 'no'} |",
+                  flush=True)
+    print(f"largest: {worst:.2e} (limit {LIMIT:.0e})")
+    return 0 if worst <= LIMIT else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
