@@ -311,8 +311,13 @@ int cmd_check(const CaseArgs& a) {
                     {"rk4_limit", kRk4StabilityLimit},
                     {"h_omega_max", num(est.h_omega)}};
   if (est.h_omega > 0.4) {
-    os << "warning: h*omega_max > 0.4: the highest modes are poorly resolved\n";
-    warnings.push_back("h*omega_max > 0.4: the highest modes are poorly resolved");
+    // "auto" resolves the excitation and the contact, not the rail modes unless asked (time_step.hpp)
+    const std::string w = std::string("h*omega_max > 0.4: the highest modes are poorly resolved") +
+                          (step.automatic && !c.simulation.resolve_rail_modes
+                               ? " (time_step = \"auto\" resolves them with simulation.resolve_rail_modes = true)"
+                               : "");
+    os << "warning: " << w << "\n";
+    warnings.push_back(w);
   }
   if (dynamic) {
     // Run-time estimate: right-hand-side calls timed here (an rk4 step is 4 calls plus vector operations, ~5 %).

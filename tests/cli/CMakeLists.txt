@@ -101,9 +101,16 @@ add_test(NAME cli_resolve COMMAND sh -c
          "\"$0\" resolve \"$1\" --set 'simulation.end=40 m' > \"$2\" && grep -c \"^end = '40 m'$\" \"$2\" && \"$0\" resolve \"$2\" | cmp - \"$2\" && echo fixpoint"
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml ${CMAKE_CURRENT_BINARY_DIR}/resolved.toml)
 set_tests_properties(cli_resolve PROPERTIES PASS_REGULAR_EXPRESSION "^1\nfixpoint\n$")
+# time_step = "auto": check prints the step and what set it (docs/case-format.md "Step"); a fixed step is named as
+# such. (auto_step.sh: run takes that step and stores it in the run file.)
+add_test(NAME cli_check_auto_step COMMAND sh -c
+         "\"$0\" check \"$1\" --set simulation.time_step=auto | grep '^Step:'; \"$0\" check \"$1\" | grep '^Step:'"
+         ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml)
+set_tests_properties(cli_check_auto_step PROPERTIES PASS_REGULAR_EXPRESSION
+  "^Step: [0-9.]+ us, auto = min\\(0.8 h_stable, h_acc\\), set by (stability: 0.8 x the limit set by the [a-z ]+|accuracy: 20 steps per period of the [^;]+); 0.8 h_stable = [0-9.]+ us, h_acc = [0-9.]+ us \\(20 steps per period of contact resonance \\(wheelset 1\\) [0-9.]+ Hz\\)\nStep: 10 us, fixed \\(simulation.time_step\\); ")
 # sweep --set (its conflict rule and case_hash), sweep --list, sweep --quiet; run's progress and "writing" lines;
 # the JSON outputs.
-foreach(t sweep_set run_progress json_output)
+foreach(t sweep_set run_progress json_output auto_step)
   add_test(NAME cli_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${td} ${PROJECT_SOURCE_DIR})
 endforeach()
 # docs/cli.md has a section for every command and names every option the program's --help lists.

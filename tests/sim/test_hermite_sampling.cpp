@@ -77,7 +77,7 @@ TEST_CASE("Hermite sampling between rk4 steps of a linear oscillator: error O(h^
   CHECK(e20 / e40 < 19.0);
   CHECK(e40 / e80 > 14.0);
   CHECK(e40 / e80 < 18.0);
-  CHECK(e20 < 2e-3);  // 20 steps per period (kStepsPerPeriod): 1e-3 of the amplitude
+  CHECK(e20 < 1e-3);  // 20 steps per period (kStepsPerPeriod): measured 4.9e-4 of the amplitude
 }
 
 /// One wheelset on 20 rigid sleepers from x = 4 m to 8 m at 100 km/h (window 7..8 m), with `extra` appended.
@@ -119,7 +119,7 @@ Out run(const std::string& text, const std::string& tag) {
 
 TEST_CASE("rk4 samples: a step that does not divide the sample interval", "[verification]") {
   // The reference: 2.5 us, 100 samples per 250 us interval, every sample on a step end. 7 us and 60 us do not
-  // divide 250 us (and 60 us holds up to one sample per step, 7 us one per 35.7 steps).
+  // divide 250 us: a sample every 35.7 and 4.17 steps, inside a step (the pulse test below has 10 per step).
   const Out ref = run(small_case("2.5 us", "4 kHz", kDip), "ref");
   const double f_static = ref.summary.static_force[0];
   for (const char* step : {"7 us", "60 us"}) {
@@ -132,10 +132,10 @@ TEST_CASE("rk4 samples: a step that does not divide the sample interval", "[veri
       CHECK(r.time[k] == static_cast<double>(k) / 4000.0);
       d = std::max(d, std::abs(r.force[2 * k] - ref.force[2 * k]));
     }
-    // rk4 at 60 us on the dip (2 ms at 100 km/h, 1.2 kHz contact resonance of this stiff case: 14 steps per
-    // period) and the O(h^4) interpolant between: measured 1.1e-4 (60 us) and 8e-8 (7 us) of the static load
-    CHECK(d < 5e-4 * f_static);
-    CHECK(std::abs(r.summary.max_force[0] - ref.summary.max_force[0]) < 5e-4 * f_static);
+    // rk4's own error at 60 us on the 0.5 m dip plus the O(h^4) interpolant between the steps: measured 7.3e-6
+    // (60 us) and 1.2e-7 (7 us) of the static load on the samples, 1.1e-6 and 1e-9 on the summary maximum
+    CHECK(d < 5e-5 * f_static);
+    CHECK(std::abs(r.summary.max_force[0] - ref.summary.max_force[0]) < 1e-5 * f_static);
   }
 }
 

@@ -23,8 +23,9 @@
 namespace trackdyn::core {
 
 /// Steps per period of the highest frequency of the run: rk4's phase error per period is about
-/// (2 pi / N)^5 N / 120 = 2.6e-4 at N = 20 (the 100 us step of BENCHMARKS.md's step study resolves the
-/// contact resonance of cases/transition.toml with about 30 steps per period).
+/// N (2 pi / N)^5 / 120 = 5.1e-4 at N = 20, and its Hermite samples' error 4.9e-4 of the amplitude (the
+/// oscillator test in tests/sim/test_hermite_sampling.cpp). The 100 us step of BENCHMARKS.md's step study
+/// gives the 173 Hz contact resonance of cases/transition.toml 58 steps per period.
 inline constexpr double kStepsPerPeriod = 20.0;
 /// h_auto stays this fraction of h_stable below the stability limit.
 inline constexpr double kStableFraction = 0.8;
