@@ -396,7 +396,10 @@ int cmd_run(const CaseArgs& a) {
   // Only a complete run takes the final path; an interrupted one stays OUT.part (docs/outputs.md).
   std::cout << "Wrote " << (s.status == "complete" ? opt.output : core::writing_path(opt.output)) << " ("
             << s.status << ", " << s.steps << " steps"
-            << (s.time_step > 0 ? " of " + units::format_number(s.time_step * 1e6) + " us" : std::string()) << ", "
+            << (s.time_step > 0 && c.simulation.integrator == Integrator::rk4
+                    ? " of " + units::format_number(s.time_step * 1e6) + " us"
+                    : std::string())
+            << ", "
             << std::fixed << std::setprecision(2) << s.wall_seconds
             << " s)\n";
   std::cout << "wheelset rail  static [kN]  max [kN]  min [kN]  overload  unload  no contact [ms]\n";

@@ -25,8 +25,11 @@ double smallest_spacing(const std::vector<double>& x) {
 /// v rounded down to three significant digits (so that `check` prints the step exactly).
 double floor3(double v) {
   if (!(v > 0.0) || !std::isfinite(v)) return v;
-  const double p = std::pow(10.0, std::floor(std::log10(v)) - 2.0);
-  return std::floor(v / p * (1.0 + 1e-12)) * p;
+  // v = n 10^e with n the three leading digits; dividing by the exact integer 10^-e (e < 0 for every step)
+  // gives the double nearest n 10^e (315 us, not 314.99999999999994 us)
+  const int e = static_cast<int>(std::floor(std::log10(v))) - 2;
+  const double n = std::floor(v * std::pow(10.0, -e) * (1.0 + 1e-12));
+  return e < 0 ? n / std::pow(10.0, -e) : n * std::pow(10.0, e);
 }
 
 std::string metres(double l) { return units::format_number(l) + " m"; }
