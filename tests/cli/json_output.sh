@@ -26,6 +26,18 @@ assert d["sections"][0]["pad_stiffness_n_per_m"] == 120e6
 assert 80e6 < d["sections"][0]["static_track_stiffness_n_per_m"] < 200e6
 assert d["run"]["start_m"] == 2 and d["run"]["end_m"] == 5 and d["vehicle"]["wheelsets"] == 1
 assert d["sleepers"]["count"] == 20 and d["run_time"]["estimate_s"] > 0
+r = d["run"]  # tiny.toml fixes 50 us
+assert r["time_step_s"] == 50e-6 and r["time_step_auto"] is False and r["time_step_source"] == "fixed (simulation.time_step)", r
+PY
+"$td" check tiny.toml --json --set simulation.time_step=auto > auto.json || fail "check --json (auto step) exited $?"
+$py <<'PY' || fail "check --json (auto step): $(cat auto.json)"
+import json
+r = json.load(open("auto.json"))["run"]
+# h_auto = min(0.8 h_stable, h_acc) rounded down to three digits; h_acc = 1 / (20 f_max) over the named terms
+assert r["time_step_auto"] is True, r
+assert r["h_acc_s"] == 1 / (20 * max(t["frequency_hz"] for t in r["time_step_terms"])), r
+assert 0.99 * min(r["h_stable_s"], r["h_acc_s"]) < r["time_step_s"] <= min(r["h_stable_s"], r["h_acc_s"]), r
+assert [t["what"] for t in r["time_step_terms"]] == ["irregularity 1 (cosine, 0.3 m)", "contact resonance (wheelset 1)"], r
 PY
 set +e
 "$td" check tiny.toml --json --set 'simulation.time_step=1 ms' --set 'simulation.output_rate=1 kHz' > bad.json 2> bad.err; code=$?
