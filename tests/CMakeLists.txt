@@ -70,7 +70,7 @@ function(trackdyn_add_test name)
 endfunction()
 
 # One folder per area, mirroring the source tree; every one is required.
-foreach(area base modes contact vehicle case h5 sim sweep cli robust python notebooks studies)
+foreach(area base modes contact vehicle case h5 sim sweep cli robust python notebooks studies docs)
   add_subdirectory(${area})
 endforeach()
 # tests/sweep labels its script tests `sweep` and gives them their own TIMEOUT; they all belong to the fast tier.

@@ -1,0 +1,41 @@
+# No tracked file outside fuzz/ cites the old contract (the word SPEC, SPEC.md) or a path outside the repository
+# (../shared, /work/shared): users get only the repository, whose reference is docs/ (docs/model.md §2-§3,
+# docs/case-format.md, docs/cli.md, docs/outputs.md). Run as cmake -DSOURCE_DIR=... -P no_spec_refs.cmake.
+# The patterns are assembled from pieces so that this file does not match itself.
+set(word "SP")
+string(APPEND word "EC")
+set(shared "\\.\\./sha")
+string(APPEND shared "red")
+set(abs "/work/sha")
+string(APPEND abs "red")
+set(pattern "(^|[^A-Za-z0-9_])${word}([^A-Za-z0-9_]|$)|${shared}|${abs}")
+execute_process(COMMAND git -C "${SOURCE_DIR}" ls-files OUTPUT_VARIABLE listed RESULT_VARIABLE rc
+                ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(rc EQUAL 0 AND listed)
+  string(REPLACE "\n" ";" files "${listed}")
+else()
+  # not a git checkout (an unpacked archive): every file of the source folders
+  file(GLOB_RECURSE files RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/*")
+  list(FILTER files EXCLUDE REGEX "^(build[^/]*|out|\\.git|\\.venv)/")
+endif()
+list(FILTER files EXCLUDE REGEX "^fuzz/")
+list(FILTER files EXCLUDE REGEX "\\.(png|h5|jpg|pdf)$")
+list(LENGTH files n)
+if(n LESS 50)
+  message(FATAL_ERROR "no_spec_refs: only ${n} files found under ${SOURCE_DIR}")
+endif()
+set(bad "")
+foreach(f ${files})
+  if(NOT EXISTS "${SOURCE_DIR}/${f}" OR IS_DIRECTORY "${SOURCE_DIR}/${f}")
+    continue()
+  endif()
+  file(STRINGS "${SOURCE_DIR}/${f}" hits REGEX "${pattern}" ENCODING UTF-8)
+  foreach(h ${hits})
+    string(APPEND bad "  ${f}: ${h}\n")
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "no_spec_refs: these lines cite the old contract or a path outside the repository "
+                      "(cite docs/ instead):\n${bad}")
+endif()
+message(STATUS "no_spec_refs: ${n} tracked files, none cites the old contract or ../shared")
