@@ -1,6 +1,6 @@
-# No tracked file outside fuzz/ cites the old contract (the word SPEC, SPEC.md) or a path outside the repository
-# (../shared, /work/shared): users get only the repository, whose reference is docs/ (docs/model.md §2-§3,
-# docs/case-format.md, docs/cli.md, docs/outputs.md). Run as cmake -DSOURCE_DIR=... -P no_spec_refs.cmake.
+# No tracked file outside fuzz/ cites the old specification (the upper-case word `word` below, or its .md file)
+# or a folder outside the repository (`shared`, `abs` below): users get only the repository, whose reference is
+# docs/ (docs/model.md §2-§3, docs/case-format.md, docs/cli.md, docs/outputs.md). Run as cmake -DSOURCE_DIR=... -P no_spec_refs.cmake.
 # The patterns are assembled from pieces so that this file does not match itself.
 set(word "SP")
 string(APPEND word "EC")
@@ -38,4 +38,4 @@ if(bad)
   message(FATAL_ERROR "no_spec_refs: these lines cite the old contract or a path outside the repository "
                       "(cite docs/ instead):\n${bad}")
 endif()
-message(STATUS "no_spec_refs: ${n} tracked files, none cites the old contract or ../shared")
+message(STATUS "no_spec_refs: ${n} tracked files, none cites the old specification or a folder outside")
