@@ -11,3 +11,7 @@ add_test(NAME docs_tutorial
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_test.py ${PROJECT_SOURCE_DIR}/docs/tutorial.md
                  $<TARGET_FILE:trackdyn> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tutorial)
 trackdyn_label(verification docs_tutorial)
+
+# README.md's and docs/'s relative links and anchors resolve; the README's figures are small PNGs.
+add_test(NAME docs_links COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/links_test.py ${PROJECT_SOURCE_DIR})
+trackdyn_label(fast docs_links)
