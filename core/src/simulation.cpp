@@ -40,30 +40,18 @@ std::string file_bytes(const std::string& path) {
   return in.bad() ? "\xfe(unreadable)" : text;
 }
 
-/// Everything stored per sample; one series per SPEC §6 dataset.
+/// Everything stored per sample (SPEC §6): the run's own series (time, probes) and every substructure's and
+/// element's datasets (their open_output, part_output.hpp).
 class Recorder {
  public:
   Recorder(H5Writer* h5, const Model& m, const Scenario& scenario, const ModelInfo& info, bool with_time)
       : h5_(h5), m_(m), s_(scenario), info_(info) {
-    const hsize_t nw = static_cast<hsize_t>(m.num_wheelsets());
-    const hsize_t ns = static_cast<hsize_t>(m.num_sleepers());
-    const hsize_t nd = static_cast<hsize_t>(m.layout.n_vehicle());
     if (!h5_) return;
     if (with_time) time_ = h5_->create_series("/time", {}, "s");
-    position_ = h5_->create_series("/vehicle/position", {}, "m");
-    vq_ = h5_->create_series("/vehicle/displacement", {nd}, "m or rad (see dof_names)");
-    vv_ = h5_->create_series("/vehicle/velocity", {nd}, "m/s or rad/s (see dof_names)");
-    cf_ = h5_->create_series("/contact/force", {nw, 2}, "N");
-    ruw_ = h5_->create_series("/rail/displacement_under_wheel", {nw, 2}, "m");
-    rmw_ = h5_->create_series("/rail/bending_moment_under_wheel", {nw, 2}, "N m");
-    seat_ = h5_->create_series("/rail/seat_displacement", {ns, 2}, "m");
-    pad_ = h5_->create_series("/rail/pad_force", {ns, 2}, "N");
-    sd_ = h5_->create_series("/sleeper/displacement", {ns, 2}, "m");
-    sa_ = h5_->create_series("/sleeper/acceleration", {ns, 2}, "m/s^2");
-    bf_ = h5_->create_series("/sleeper/ballast_force", {ns}, "N");
-    sm_ = h5_->create_series("/sleeper/bending_moment", {ns, 3}, "N m");
-    scratch_fill(buf_, std::max<std::size_t>(3 * ns, 2 * nw) + 1);
-    scratch_fill(dpsi_, m.rail.size());
+    for (const auto& sub : m.substructures)
+      if (PartOutputPtr out = sub->open_output(m, *h5_)) parts_.push_back(std::move(out));
+    for (const auto& el : m.elements)
+      if (PartOutputPtr out = el->open_output(m, *h5_)) parts_.push_back(std::move(out));
   }
 
   void set_probe_names(const std::vector<std::string>& names) {
@@ -78,41 +66,8 @@ class Recorder {
   void record(double t, const State& x, const State& dxdt, const Workspace& ws) {
     if (!h5_) return;
     const StateLayout& L = m_.layout;
-    const int nw = m_.num_wheelsets();
-    const int ns = m_.num_sleepers();
     if (time_ >= 0) h5_->append(time_, &t);
-    const double pos = s_.wheelset_position(m_, 0, t);
-    h5_->append(position_, &pos);
-    h5_->append(vq_, x.data() + L.vehicle_q());
-    h5_->append(vv_, x.data() + L.vehicle_v());
-    h5_->append(cf_, ws.contact_force.data());
-    h5_->append(ruw_, ws.rail_u_wheel.data());
-    for (int k = 0; k < nw; ++k) {
-      m_.rail.beam->evaluate(ws.wheel_x[k], nullptr, nullptr, nullptr, dpsi_.data());
-      for (int r = 0; r < 2; ++r)
-        buf_[2 * k + r] = m_.rail.bending_stiffness * dpsi_.dot(x.segment(L.rail_q(r), m_.rail.size()));
-    }
-    h5_->append(rmw_, buf_.data());
-    for (int i = 0; i < ns; ++i)
-      for (int r = 0; r < 2; ++r) buf_[2 * i + r] = ws.seat_u[r][i];
-    h5_->append(seat_, buf_.data());
-    h5_->append(pad_, ws.pad_force.data());
-    h5_->append(sd_, ws.sleeper_seat_u.data());
-    for (int i = 0; i < ns; ++i) {
-      const SleeperSite& s = m_.sleepers[i];
-      const SleeperType& ty = m_.sleeper_types[s.type];
-      const auto a = dxdt.segment(L.sleeper_v() + s.q_offset, ty.size());
-      for (int r = 0; r < 2; ++r) buf_[2 * i + r] = ty.seat.row(r).dot(a);
-    }
-    h5_->append(sa_, buf_.data());
-    h5_->append(bf_, ws.ballast_force.data());
-    for (int i = 0; i < ns; ++i) {
-      const SleeperSite& s = m_.sleepers[i];
-      const SleeperType& ty = m_.sleeper_types[s.type];
-      const auto q = x.segment(L.sleeper_q() + s.q_offset, ty.size());
-      for (int k = 0; k < 3; ++k) buf_[3 * i + k] = ty.moment.row(k).dot(q);
-    }
-    h5_->append(sm_, buf_.data());
+    for (const PartOutputPtr& part : parts_) part->record(m_, s_, t, x, dxdt, ws);
     for (std::size_t p = 0; p < probes_.size(); ++p) {
       const int r = info_.probe_rail[p];
       const auto w = info_.probe_w.col(static_cast<Eigen::Index>(p));
@@ -130,11 +85,9 @@ class Recorder {
   const Model& m_;
   const Scenario& s_;
   const ModelInfo& info_;
-  int time_ = -1, position_ = -1, vq_ = -1, vv_ = -1, cf_ = -1, ruw_ = -1, rmw_ = -1, seat_ = -1, pad_ = -1,
-      sd_ = -1, sa_ = -1, bf_ = -1, sm_ = -1;
+  int time_ = -1;
+  std::vector<PartOutputPtr> parts_;
   std::vector<std::array<int, 3>> probes_;
-  std::vector<double> buf_;
-  Eigen::VectorXd dpsi_;
 };
 
 /// Extremes over every accepted step while the wheelset is inside the window (SPEC §3 "Summary metrics").

@@ -8,12 +8,15 @@
 // tracks are compared without them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 
 #include "approx.hpp"
 #include "sim_support.hpp"
 #include "trackdyn/core/element.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/model_builder.hpp"
 #include "trackdyn/core/receptance.hpp"
 #include "trackdyn/core/rhs.hpp"
@@ -33,7 +36,7 @@ class ToySpring final : public core::Element {
   std::string name() const override { return "toy spring"; }
   void add_forces(const core::Model&, const core::Scenario&, const core::State& x, double, core::Workspace& ws,
                   core::State&) const override {
-    const double f = k_ * (a_.displacement(x) - b_.displacement(x)) + c_ * (a_.velocity(x) - b_.velocity(x));
+    const double f = force(x);
     a_.add_force(-f, ws.force);
     b_.add_force(f, ws.force);
   }
@@ -58,8 +61,34 @@ class ToySpring final : public core::Element {
     if (k_ > 0.0 && c_ >= 0.0) return {};
     return {"stiffness: expected > 0 N/m and damping >= 0 N s/m"};
   }
+  /// Its own dataset: one per toy spring (the test's two springs write /toy/force_1 and /toy/force_2).
+  core::PartOutputPtr open_output(const core::Model&, core::H5Writer& h5) const override {
+    return std::make_unique<Output>(*this, h5);
+  }
+  double force(const core::State& x) const {
+    return k_ * (a_.displacement(x) - b_.displacement(x)) + c_ * (a_.velocity(x) - b_.velocity(x));
+  }
 
  private:
+  class Output final : public core::PartOutput {
+   public:
+    Output(const ToySpring& spring, core::H5Writer& h5)
+        : spring_(spring), h5_(h5), series_(h5.create_series("/toy/force_" + std::to_string(++count()), {}, "N")) {}
+    void record(const core::Model&, const core::Scenario&, double, const core::State& x, const core::State&,
+                const core::Workspace&) override {
+      const double f = spring_.force(x);
+      h5_.append(series_, &f);
+    }
+    static int& count() {
+      static int n = 0;
+      return n;
+    }
+
+   private:
+    const ToySpring& spring_;
+    core::H5Writer& h5_;
+    int series_;
+  };
   core::ModalPoint a_, b_;
   double k_, c_;
 };
@@ -160,6 +189,47 @@ TEST_CASE("A toy element in one file: static solve, RHS, receptance and energy a
     INFO("f = " << f << " Hz");
     CHECK(std::abs(a - b) <= 1e-8 * std::abs(b));
   }
+}
+
+TEST_CASE("Every part writes its own datasets, a toy element included", "[verification]") {
+  // Each substructure and element opens its own series (open_output) and appends a row per sample; here two
+  // samples at the static state and at a moving state, read back and compared with the workspace and the toy's
+  // own law.
+  Pair p = make_pair();
+  const core::Model& m = p.toy;
+  core::Workspace ws(m);
+  core::State x0 = core::State::Zero(m.layout.size());
+  core::solve_static(m, p.scenario, ws, x0, 0.0);
+  core::State x1 = x0;
+  for (Eigen::Index i = 0; i < x1.size(); ++i) x1[i] += 1e-5 * std::cos(0.21 * static_cast<double>(i));
+  const std::string path = (std::filesystem::temp_directory_path() / "trackdyn_part_output.h5").string();
+  std::vector<double> pads, toy;
+  {
+    core::H5Writer h5(path);
+    std::vector<core::PartOutputPtr> parts;
+    for (const auto& s : m.substructures)
+      if (core::PartOutputPtr o = s->open_output(m, h5)) parts.push_back(std::move(o));
+    for (const auto& e : m.elements)
+      if (core::PartOutputPtr o = e->open_output(m, h5)) parts.push_back(std::move(o));
+    // rails, sleepers (the track alone has no vehicle and no wheels), pads, support stacks, two toy springs
+    REQUIRE(parts.size() == 6);
+    core::State dxdt(m.layout.size());
+    const core::Rhs rhs(m, p.scenario, ws);
+    for (const core::State* x : {&x0, &x1}) {
+      rhs(*x, dxdt, 0.0);
+      for (auto& o : parts) o->record(m, p.scenario, 0.0, *x, dxdt, ws);
+      pads.insert(pads.end(), ws.pad_force.data(), ws.pad_force.data() + ws.pad_force.size());
+      const auto& spring = dynamic_cast<const ToySpring&>(*m.elements.back());
+      toy.push_back(spring.force(*x));
+    }
+  }
+  std::vector<hsize_t> shape;
+  CHECK(core::read_dataset(path, "/rail/pad_force", &shape) == pads);  // stored as computed, bit for bit
+  CHECK(shape == std::vector<hsize_t>{2, static_cast<hsize_t>(m.num_sleepers()), 2});
+  CHECK(core::read_dataset(path, "/toy/force_2") == toy);
+  CHECK(core::read_dataset(path, "/sleeper/ballast_force", &shape).size() == 2 * static_cast<std::size_t>(m.num_sleepers()));
+  CHECK(core::read_string_attribute(path, "/toy/force_1", "units") == "N");
+  std::remove(path.c_str());
 }
 
 TEST_CASE("The assembled receptance agrees with the structured solve on the built-in elements", "[verification]") {

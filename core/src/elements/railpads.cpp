@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "../builtin_parts.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/rhs.hpp"
 #include "../seat_kernels.hpp"
 
@@ -18,6 +19,19 @@ namespace {
 
 using Eigen::Map;
 using Eigen::MatrixXd;
+
+/// /rail/pad_force (per sleeper and rail): Workspace::pad_force as it is.
+class RailpadsOutput final : public PartOutput {
+ public:
+  RailpadsOutput(const Model& m, H5Writer& h5) : h5_(h5), series_(h5.create_series("/rail/pad_force", {static_cast<hsize_t>(m.num_sleepers()), 2}, "N")) {}
+  void record(const Model&, const Scenario&, double, const State&, const State&, const Workspace& ws) override {
+    h5_.append(series_, ws.pad_force.data());
+  }
+
+ private:
+  H5Writer& h5_;
+  int series_;
+};
 
 class Railpads final : public Element {
  public:
@@ -131,6 +145,10 @@ class Railpads final : public Element {
   }
 
   bool in_structured_receptance() const override { return true; }
+
+  PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
+    return std::make_unique<RailpadsOutput>(m, h5);
+  }
 
   std::vector<std::string> validate(const Model& m) const override {
     std::vector<std::string> out;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "../builtin_parts.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/rhs.hpp"
 
 namespace trackdyn::core {
@@ -12,6 +13,19 @@ namespace {
 
 using Eigen::Map;
 using Eigen::MatrixXd;
+
+/// /sleeper/ballast_force (per sleeper, all its bed points): Workspace::ballast_force as it is.
+class SupportStacksOutput final : public PartOutput {
+ public:
+  SupportStacksOutput(const Model& m, H5Writer& h5) : h5_(h5), series_(h5.create_series("/sleeper/ballast_force", {static_cast<hsize_t>(m.num_sleepers())}, "N")) {}
+  void record(const Model&, const Scenario&, double, const State&, const State&, const Workspace& ws) override {
+    h5_.append(series_, ws.ballast_force.data());
+  }
+
+ private:
+  H5Writer& h5_;
+  int series_;
+};
 
 class SupportStacks final : public Element {
  public:
@@ -109,6 +123,10 @@ class SupportStacks final : public Element {
   }
 
   bool in_structured_receptance() const override { return true; }
+
+  PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
+    return std::make_unique<SupportStacksOutput>(m, h5);
+  }
 
   std::vector<std::string> validate(const Model& m) const override {
     std::vector<std::string> out;

@@ -13,12 +13,26 @@
 
 #include "../builtin_parts.hpp"
 #include "trackdyn/contact/railpad.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/rhs.hpp"
 #include "trackdyn/vehicle/statics.hpp"
 
 namespace trackdyn::core {
 
 namespace {
+
+/// /contact/force (per wheelset and rail): Workspace::contact_force as it is.
+class WheelRailContactsOutput final : public PartOutput {
+ public:
+  WheelRailContactsOutput(const Model& m, H5Writer& h5) : h5_(h5), series_(h5.create_series("/contact/force", {static_cast<hsize_t>(m.num_wheelsets()), 2}, "N")) {}
+  void record(const Model&, const Scenario&, double, const State&, const State&, const Workspace& ws) override {
+    h5_.append(series_, ws.contact_force.data());
+  }
+
+ private:
+  H5Writer& h5_;
+  int series_;
+};
 
 class WheelRailContacts final : public Element {
  public:
@@ -134,6 +148,11 @@ class WheelRailContacts final : public Element {
   }
 
   bool in_structured_receptance() const override { return true; }
+
+  PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
+    if (m.num_wheelsets() == 0) return nullptr;
+    return std::make_unique<WheelRailContactsOutput>(m, h5);
+  }
 
   std::vector<std::string> validate(const Model& m) const override {
     std::vector<std::string> out;

@@ -4,12 +4,52 @@
 
 #include <cmath>
 
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/scratch.hpp"
 #include "../seat_kernels.hpp"
 
 namespace trackdyn::core {
 
 namespace {
+
+/// /rail/displacement_under_wheel and /rail/bending_moment_under_wheel (M = EI w'' . q at each wheel) per wheelset
+/// and rail, /rail/seat_displacement per sleeper and rail.
+class RailsOutput final : public PartOutput {
+ public:
+  RailsOutput(const Model& m, H5Writer& h5) : h5_(h5) {
+    const hsize_t nw = static_cast<hsize_t>(m.num_wheelsets());
+    const hsize_t ns = static_cast<hsize_t>(m.num_sleepers());
+    if (nw > 0) {  // (the track alone has no wheels)
+      under_wheel_ = h5.create_series("/rail/displacement_under_wheel", {nw, 2}, "m");
+      moment_ = h5.create_series("/rail/bending_moment_under_wheel", {nw, 2}, "N m");
+    }
+    seat_ = h5.create_series("/rail/seat_displacement", {ns, 2}, "m");
+    scratch_fill(buf_, std::max<std::size_t>(2 * ns, 2 * nw) + 1);
+    scratch_fill(d2w_, m.rail.size());
+  }
+  void record(const Model& m, const Scenario&, double, const State& x, const State&, const Workspace& ws) override {
+    const StateLayout& L = m.layout;
+    if (under_wheel_ >= 0) {
+      h5_.append(under_wheel_, ws.rail_u_wheel.data());
+      for (int k = 0; k < m.num_wheelsets(); ++k) {
+        m.rail.beam->evaluate(ws.wheel_x[k], nullptr, nullptr, nullptr, d2w_.data());
+        for (int r = 0; r < 2; ++r)
+          buf_[2 * k + r] = m.rail.bending_stiffness * d2w_.dot(x.segment(L.rail_q(r), m.rail.size()));
+      }
+      h5_.append(moment_, buf_.data());
+    }
+    for (int i = 0; i < m.num_sleepers(); ++i)
+      for (int r = 0; r < 2; ++r) buf_[2 * i + r] = ws.seat_u[r][i];
+    h5_.append(seat_, buf_.data());
+  }
+
+ private:
+  H5Writer& h5_;
+  int under_wheel_ = -1, moment_ = -1, seat_ = -1;
+  std::vector<double> buf_;
+  Eigen::VectorXd d2w_;  ///< the modes' bending term at a wheel (ModeTable::evaluate's fourth output)
+};
 
 class Rails final : public Substructure {
  public:
@@ -85,6 +125,10 @@ class Rails final : public Substructure {
         const int i = k.row(m.layout.rail_q(r) + n);
         k.matrix()(i, i) += std::complex<double>(m.rail.coeff.omega2[n] - omega * omega, omega * m.rail.coeff.c[n]);
       }
+  }
+
+  PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
+    return std::make_unique<RailsOutput>(m, h5);
   }
 };
 

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "../builtin_parts.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/scratch.hpp"
 
 namespace trackdyn::core {
 
@@ -13,6 +15,44 @@ namespace {
 
 using Eigen::Map;
 using Eigen::MatrixXd;
+
+/// /sleeper/displacement and /sleeper/acceleration at both rail seats, /sleeper/bending_moment at its three
+/// points (the sleeper type's moment rows).
+class SleepersOutput final : public PartOutput {
+ public:
+  SleepersOutput(const Model& m, H5Writer& h5) : h5_(h5) {
+    const hsize_t ns = static_cast<hsize_t>(m.num_sleepers());
+    displacement_ = h5.create_series("/sleeper/displacement", {ns, 2}, "m");
+    acceleration_ = h5.create_series("/sleeper/acceleration", {ns, 2}, "m/s^2");
+    moment_ = h5.create_series("/sleeper/bending_moment", {ns, 3}, "N m");
+    scratch_fill(buf_, 3 * static_cast<std::size_t>(ns) + 1);
+  }
+  void record(const Model& m, const Scenario&, double, const State& x, const State& dxdt,
+              const Workspace& ws) override {
+    const StateLayout& L = m.layout;
+    const int ns = m.num_sleepers();
+    h5_.append(displacement_, ws.sleeper_seat_u.data());
+    for (int i = 0; i < ns; ++i) {
+      const SleeperSite& s = m.sleepers[i];
+      const SleeperType& ty = m.sleeper_types[s.type];
+      const auto a = dxdt.segment(L.sleeper_v() + s.q_offset, ty.size());
+      for (int r = 0; r < 2; ++r) buf_[2 * i + r] = ty.seat.row(r).dot(a);
+    }
+    h5_.append(acceleration_, buf_.data());
+    for (int i = 0; i < ns; ++i) {
+      const SleeperSite& s = m.sleepers[i];
+      const SleeperType& ty = m.sleeper_types[s.type];
+      const auto q = x.segment(L.sleeper_q() + s.q_offset, ty.size());
+      for (int k = 0; k < 3; ++k) buf_[3 * i + k] = ty.moment.row(k).dot(q);
+    }
+    h5_.append(moment_, buf_.data());
+  }
+
+ private:
+  H5Writer& h5_;
+  int displacement_ = -1, acceleration_ = -1, moment_ = -1;
+  std::vector<double> buf_;
+};
 
 class Sleepers final : public Substructure {
  public:
@@ -105,6 +145,10 @@ class Sleepers final : public Substructure {
         k.matrix()(i, i) += std::complex<double>(t.coeff.omega2[n] - omega * omega, omega * t.coeff.c[n]);
       }
     }
+  }
+
+  PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
+    return std::make_unique<SleepersOutput>(m, h5);
   }
 };
 

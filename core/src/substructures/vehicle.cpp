@@ -1,11 +1,36 @@
 // The vehicle: lumped masses and suspensions in physical coordinates (blocks vehicle.q/v, vehicle/), loaded by the
 // wheel–rail contact forces: q' = v, M v' = −K q − D v + weights + wheel forces (VehicleModel::accelerations).
 #include "../builtin_parts.hpp"
+#include "trackdyn/core/h5_writer.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/scenario.hpp"
 
 namespace trackdyn::core {
 
 namespace {
+
+/// /vehicle/position (the leading wheelset's x), /vehicle/displacement and /vehicle/velocity (its coordinates, named
+/// by /vehicle/dof_names).
+class VehicleOutput final : public PartOutput {
+ public:
+  VehicleOutput(const Model& m, H5Writer& h5) : h5_(h5) {
+    const hsize_t nd = static_cast<hsize_t>(m.layout.n_vehicle());
+    position_ = h5.create_series("/vehicle/position", {}, "m");
+    displacement_ = h5.create_series("/vehicle/displacement", {nd}, "m or rad (see dof_names)");
+    velocity_ = h5.create_series("/vehicle/velocity", {nd}, "m/s or rad/s (see dof_names)");
+  }
+  void record(const Model& m, const Scenario& s, double t, const State& x, const State&,
+              const Workspace&) override {
+    const double position = s.wheelset_position(m, 0, t);
+    h5_.append(position_, &position);
+    h5_.append(displacement_, x.data() + m.layout.vehicle_q());
+    h5_.append(velocity_, x.data() + m.layout.vehicle_v());
+  }
+
+ private:
+  H5Writer& h5_;
+  int position_ = -1, displacement_ = -1, velocity_ = -1;
+};
 
 class Vehicle final : public Substructure {
  public:
@@ -50,6 +75,11 @@ class Vehicle final : public Substructure {
   StiffestRate highest_rate(const Model&) const override { return {}; }
 
   void add_dynamic_stiffness(const Model&, double, DynamicStiffness&) const override {}
+
+  PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
+    if (m.num_wheelsets() == 0) return nullptr;
+    return std::make_unique<VehicleOutput>(m, h5);
+  }
 };
 
 }  // namespace

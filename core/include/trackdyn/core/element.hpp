@@ -9,6 +9,7 @@
 //   stored_energy,
 //   dissipated_power        the energy balance;
 //   validate                its own parameters (called by build_model, so by `run` and `check`);
+//   open_output             its own datasets of the run file (part_output.hpp);
 //   residual_scales         for internal states only: what turns their rates into forces (static solver).
 // The static solver needs nothing of its own: it solves the right-hand side's equilibrium (static_solver.hpp).
 // The model's elements are evaluated in order (Model::elements): the wheel–rail contact reads and updates the
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "trackdyn/contact/railpad.hpp"
+#include "trackdyn/core/part_output.hpp"
 #include "trackdyn/core/state_layout.hpp"
 
 namespace trackdyn::core {
@@ -133,6 +135,8 @@ class Element {
   virtual bool in_structured_receptance() const { return false; }
   /// Every problem with its parameters, each "what: expected ..., got ...".
   virtual std::vector<std::string> validate(const Model& m) const = 0;
+  /// Its datasets of the run file, opened on h5 (part_output.hpp); nullptr when it stores nothing.
+  virtual PartOutputPtr open_output(const Model& /*m*/, H5Writer& /*h5*/) const { return nullptr; }
 };
 
 using ElementList = std::vector<std::shared_ptr<const Element>>;

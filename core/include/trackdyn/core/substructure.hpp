@@ -8,7 +8,8 @@
 //   residual_scales   for the static solver: what turns a residual of its equations into a force;
 //   weight            for the static solver's tolerance;
 //   highest_rate      for the stability estimate: its highest natural frequency;
-//   add_dynamic_stiffness  for the receptance: its modal dynamic stiffness diag(omega_n^2 − omega^2 + i omega c_n).
+//   add_dynamic_stiffness  for the receptance: its modal dynamic stiffness diag(omega_n^2 − omega^2 + i omega c_n);
+//   open_output       its own datasets of the run file (part_output.hpp).
 // The right-hand side is: every substructure's kinematics, every element's forces (element.hpp), every
 // substructure's dynamics. Like elements, a substructure takes the Model as an argument and holds no pointer into
 // it.
@@ -41,6 +42,8 @@ class Substructure {
   virtual StiffestRate highest_rate(const Model& m) const = 0;
   /// Adds its own dynamic stiffness at circular frequency omega [rad/s] (only modal substructures of the track).
   virtual void add_dynamic_stiffness(const Model& m, double omega, DynamicStiffness& k) const = 0;
+  /// Its datasets of the run file, opened on h5 (part_output.hpp); nullptr when it stores nothing.
+  virtual PartOutputPtr open_output(const Model& /*m*/, H5Writer& /*h5*/) const { return nullptr; }
 };
 
 using SubstructureList = std::vector<std::shared_ptr<const Substructure>>;
