@@ -20,6 +20,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(tomlplusplus REQUIRED)
+# Spectra (Debian libspectra-dev, header-only): Arnoldi Ritz values of the RHS Jacobian (core/src/stability.cpp).
+find_package(spectra 1.0 REQUIRED)
 # MPI for `mpirun -n R trackdyn sweep ...` (rank r runs the cases i with i % R == r); on by default when an MPI C
 # library is found (Debian: libopenmpi-dev).
 find_package(MPI COMPONENTS C QUIET)

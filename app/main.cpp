@@ -283,14 +283,33 @@ int cmd_check(const CaseArgs& a) {
       warnings.push_back(w);
     }
   }
-  os << "\nStability: largest eigenvalue magnitude rho ~ " << est.rho << " 1/s (" << est.source
-     << "); h*rho = " << est.h_rho << " (rk4 limit " << kRk4StabilityLimit << "); h*omega_max = " << est.h_omega
-     << "\n";
-  j["stability"] = {{"rho_per_s", num(est.rho)},
-                    {"source", est.source},
-                    {"h_rho", num(est.h_rho)},
-                    {"rk4_limit", kRk4StabilityLimit},
-                    {"h_omega_max", num(est.h_omega)}};
+  // The limit, the eigenvalue and what sets it (core/stability.hpp); h*rho against rk4_limit = h_max*rho (the
+  // region's reach along that eigenvalue's ray) is the same verdict as time_step against h_max.
+  os << "\nStability: largest stable rk4 step " << est.h_max * 1e6 << " us (set by the " << est.source
+     << "); time_step " << c.simulation.time_step * 1e6 << " us; |lambda| = " << est.rho << " 1/s, h*|lambda| = "
+     << est.h_rho << " (rk4 region there " << est.h_max * est.rho << "); h*omega_max = " << est.h_omega << "; "
+     << est.products << " Jacobian products\n";
+  {
+    json ritz = json::array();
+    for (const RitzValue& r : est.ritz)
+      ritz.push_back({{"lambda_re_per_s", num(r.lambda.real())},
+                      {"lambda_im_per_s", num(r.lambda.imag())},
+                      {"h_stable_s", num(r.h_stable)},
+                      {"block", r.block}});
+    j["stability"] = {{"rho_per_s", num(est.rho)},
+                      {"source", est.source},
+                      {"h_rho", num(est.h_rho)},
+                      {"rk4_limit", num(est.h_max * est.rho)},
+                      {"h_omega_max", num(est.h_omega)},
+                      {"h_max_s", num(est.h_max)},
+                      {"lambda_re_per_s", num(est.lambda.real())},
+                      {"lambda_im_per_s", num(est.lambda.imag())},
+                      {"block", est.block},
+                      {"element", est.element},
+                      {"converged", est.converged},
+                      {"jacobian_products", est.products},
+                      {"ritz", ritz}};
+  }
   if (est.h_omega > 0.4) {
     os << "warning: h*omega_max > 0.4: the highest modes are poorly resolved\n";
     warnings.push_back("h*omega_max > 0.4: the highest modes are poorly resolved");
@@ -323,7 +342,7 @@ int cmd_check(const CaseArgs& a) {
   // The same rule as `run`: a step that run would refuse is an input error here too (after the report above).
   // With --json the report is printed with the error in "errors", then the error is reported as usual (exit 1).
   try {
-    require_stable_step(c, m, b.scenario);
+    require_stable_step(c, est);
   } catch (const InputError& e) {
     if (a.json) {
       j["errors"] = json::array({e.what()});

@@ -1,69 +1,67 @@
-// The largest stable rk4 step of a case, measured: rk4 (Boost.Odeint, as core/src/simulation.cpp steps) from
-// the static state with the vehicle at its start, over `seconds` of the run (default 0.5 s), for steps h found
-// by bisection; a step counts as unstable when the state turns non-finite or grows beyond 1e3 times its static
-// size. An unstable mode that grows by less than a factor 1e3 over the run (h within a fraction of a percent of
-// the limit) passes, so the result is an upper bound within the bisection's 0.1 %. It bypasses the input check
-// (core/stability.hpp), whose estimate it prints alongside.
-// Usage: stable_step CASE.toml [seconds]
-#include <boost/numeric/odeint.hpp>
-#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+// The largest usable rk4 step of a case, measured (bench/stable_step_measure.hpp: non-finite, or contact-force
+// extremes more than 1 % of the static wheel load from a run at half the step), against the predicted one
+// (core/stability.hpp's h_max). The measured limit is the smallest failing step, found by bisection to 0.5 %,
+// starting from the prediction. The estimate is timed (min of 5 calls).
+// Usage: stable_step CASE.toml [seconds]   (default 0.1 s of simulated time per trial run)
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "stable_step_measure.hpp"
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/model_builder.hpp"
-#include "trackdyn/core/rhs.hpp"
 #include "trackdyn/core/stability.hpp"
-#include "trackdyn/core/static_solver.hpp"
 
 namespace core = trackdyn::core;
-namespace odeint = boost::numeric::odeint;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: stable_step CASE.toml [seconds]\n");
     return 2;
   }
-  const double seconds = argc > 2 ? std::atof(argv[2]) : 0.5;
+  const double seconds = argc > 2 ? std::atof(argv[2]) : 0.1;
   const core::Case c = core::read_case(argv[1]);
   const core::BuiltModel built = core::build_model(c);
   const core::Model& m = built.model;
   const core::Scenario& sc = built.scenario;
-  core::Workspace ws(m);
-  core::State x0 = core::State::Zero(m.layout.size());
-  core::solve_static(m, sc, ws, x0, 0.0);
-  const double scale = x0.cwiseAbs().maxCoeff();
-  const core::Rhs rhs(m, sc, ws);
-  auto system = [&rhs](const core::State& s, core::State& d, double t) { rhs(s, d, t); };
-  auto stable = [&](double h) {
-    odeint::runge_kutta4<core::State, double, core::State, double, odeint::vector_space_algebra> stepper;
-    core::State x = x0;
-    const long n = std::lround(std::ceil(seconds / h));
-    for (long k = 0; k < n; ++k) {
-      stepper.do_step(system, x, k * h, h);
-      if (!(x.cwiseAbs().maxCoeff() <= 1e3 * scale)) return false;
-    }
-    return true;
-  };
-  const core::StabilityEstimate est = core::estimate_stability(m, sc, c.simulation.time_step);
-  std::printf("estimate: rho %.6g 1/s (%s), largest accepted step %.6g us (h rho = %g)\n", est.rho,
-              est.source.c_str(), core::kRk4StabilityLimit / est.rho * 1e6, core::kRk4StabilityLimit);
-  double lo = c.simulation.time_step, hi = lo;
-  if (!stable(lo)) {
-    std::printf("the case's own step %.6g us is unstable\n", lo * 1e6);
+
+  core::StabilityEstimate est;
+  double best = INFINITY;
+  for (int k = 0; k < 5; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    est = core::estimate_stability(m, sc, c.simulation.time_step);
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("states %d\n", m.layout.size());
+  std::printf("predicted: %.6g us, lambda = %.6g %+.6gi 1/s (%s); %d Jacobian products, %.3g ms (min of 5)\n",
+              est.h_max * 1e6, est.lambda.real(), est.lambda.imag(), est.source.c_str(), est.products, best * 1e3);
+  for (const core::RitzValue& r : est.ritz)
+    std::printf("  ritz %.6g %+.6gi 1/s  h %.6g us  block %s\n", r.lambda.real(), r.lambda.imag(),
+                r.h_stable * 1e6, r.block.c_str());
+  std::fflush(stdout);
+
+  trackdyn::bench::StepTrial trial(m, sc, seconds);
+  double lo = 0.5 * est.h_max, hi = 0;
+  if (!std::isfinite(lo)) lo = c.simulation.time_step;
+  if (trial.fails(lo)) {
+    std::printf("half the predicted step %.6g us already fails\n", lo * 1e6);
     return 1;
   }
-  while (stable(hi)) {
-    lo = hi;
-    hi *= 1.5;
+  for (double h = std::isfinite(est.h_max) ? est.h_max : 2 * lo;; h *= 1.25) {
+    if (trial.fails(h)) {
+      hi = h;
+      break;
+    }
+    lo = h;
   }
-  while (hi - lo > 1e-3 * lo) {
+  while (hi - lo > 5e-3 * lo) {
     const double mid = 0.5 * (lo + hi);
-    (stable(mid) ? lo : hi) = mid;
+    (trial.fails(mid) ? hi : lo) = mid;
   }
-  std::printf("measured: largest stable rk4 step %.6g us (unstable at %.6g us), over %g s\n", lo * 1e6, hi * 1e6,
-              seconds);
+  std::printf("measured: smallest failing step %.6g us (passes at %.6g us), over %g s; static wheel load %.6g kN\n",
+              hi * 1e6, lo * 1e6, seconds, trial.wheel_load() / 1e3);
+  std::printf("ratio predicted / measured = %.4f\n", est.h_max / hi);
   return 0;
 }

@@ -21,4 +21,4 @@ add_library(trackdyn_core
 target_include_directories(trackdyn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(trackdyn_core
   PUBLIC trackdyn_base trackdyn_case trackdyn_h5 trackdyn_modes trackdyn_contact trackdyn_vehicle Boost::headers
-  PRIVATE trackdyn_warnings)
+  PRIVATE Spectra::Spectra trackdyn_warnings)

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake git pkg-config
   libeigen3-dev libboost-dev libhdf5-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2 libbenchmark-dev
+  libspectra-dev
   python3 python3-numpy python3-h5py python3-matplotlib python3-pytest
   jupyter-nbconvert python3-ipykernel
   libopenmpi-dev openmpi-bin

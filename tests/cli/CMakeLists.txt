@@ -45,7 +45,7 @@ add_test(NAME cli_step_rule_check_and_run COMMAND sh -c
          "\"$0\" check \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' >/dev/null 2>&1; echo \"check $?\"; \"$0\" run \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' -o \"$2\" 2>&1; echo \"run $?\"; test -e \"$2\" && echo written || echo 'no file'"
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml ${CMAKE_CURRENT_BINARY_DIR}/step_rule.h5)
 set_tests_properties(cli_step_rule_check_and_run PROPERTIES PASS_REGULAR_EXPRESSION
-  "check 1\n.*simulation.time_step: rk4 step too large: h\\*rho = [0-9.]+ > 2.5 \\(set by the [a-z ]+\\). use at most [0-9.]+ us\nrun 1\nno file")
+  "check 1\n.*simulation.time_step: rk4 step too large: 200 us is beyond rk4's stability region, set by the eigenvalue [-+0-9.e]+ [-+] [0-9.e+]+i 1/s \\(mostly in block rail[01]. nearest local estimate: the highest rail mode\\). use at most [0-9.]+ us\nrun 1\nno file")
 # A bare number for a dimensional key is an input error naming the key and an example with a unit.
 add_test(NAME cli_bare_number_exit_1 COMMAND sh -c
          "\"$0\" check \"$1\" --set simulation.speed=100 2>&1; echo \"exit status $?\""

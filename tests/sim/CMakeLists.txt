@@ -20,5 +20,9 @@ trackdyn_add_test(test_integrators SOURCES test_integrators.cpp LIBS trackdyn_co
 trackdyn_add_test(test_receptance SOURCES test_receptance.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_rhs_alloc SOURCES test_rhs_alloc.cpp LIBS trackdyn_core)
 trackdyn_add_test(test_bad_runs SOURCES test_bad_runs.cpp LIBS trackdyn_core)
+# The rk4 step limit: the region's known points, prediction against measurement (bench/cases, the criterion of
+# bench/stable_step_measure.hpp) and the step rule.
+trackdyn_add_test(test_stability SOURCES test_stability.cpp LIBS trackdyn_core TIERS fast verification)
+target_include_directories(test_stability PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 # The NaN-initialised checking build (TRACKDYN_NAN_INIT) starts its buffers as NaN, and nothing reads one unset.
 trackdyn_add_test(test_scratch SOURCES test_scratch.cpp LIBS trackdyn_core)

@@ -79,10 +79,17 @@ class Railpads final : public Element {
   // A pad on the sleeper's modal mass at its seat: rho ~ sqrt(k Σ ψ_seat²) with the steepest tangent.
   StiffestRate stiffest_rate(const Model& m, const Scenario&) const override {
     StiffestRate r;
-    for (const SleeperSite& s : m.sleepers) {
+    const double r0 = m.rail.residual_flexibility;
+    for (int i = 0; i < m.num_sleepers(); ++i) {
+      const SleeperSite& s = m.sleepers[i];
       const SleeperType& t = m.sleeper_types[s.type];
       const double rho = std::sqrt(s.pad.steepest_stiffness() * t.seat.row(0).squaredNorm());
       if (rho > r.rho) r = {rho, "railpad on the sleeper"};
+      // The damper alone between the rail seat and the sleeper seat: a real eigenvalue -c_s (1/m_rail + 1/m_seat),
+      // 1/m = the modal flexibility sum psi_n^2 at each end (the rail's to its highest retained mode).
+      const double flex = m.rail.seat_modes.col(i).squaredNorm() + t.seat.row(0).squaredNorm();
+      const double damper = contact::series_damping(s.pad.steepest_stiffness(), s.pad.damping, r0) * flex;
+      if (damper > r.rho) r = {damper, "railpad damper between rail and sleeper"};
     }
     return r;
   }

@@ -109,8 +109,11 @@ class WheelRailContacts final : public Element {
       const double kc = s.contact(m, k).stiffness_at_load(f);
       const double k_series = contact::series_stiffness(kc, m.rail.residual_flexibility);
       const double mw = m.vehicle->mass()[m.vehicle->body_dofs(m.vehicle->wheelset_body(k)).bounce];
-      const double rho = std::sqrt(k_series / (0.5 * mw));
-      if (rho > out.rho) out = {rho, "wheel on the contact spring"};
+      // The contact spring between half the wheelset and the rail, whose modal flexibility at a point is
+      // sum w_n(x)^2 (the largest at a rail seat stands for the wheel's).
+      const double rail_flex = m.rail.seat_modes.size() ? m.rail.seat_modes.colwise().squaredNorm().maxCoeff() : 0.0;
+      const double rho = std::sqrt(k_series * (1.0 / (0.5 * mw) + rail_flex));
+      if (rho > out.rho) out = {rho, "wheel-rail contact spring"};
     }
     return out;
   }

@@ -1,33 +1,89 @@
 #pragma once
-// Step-size check for the explicit rk4 integrator (SPEC §3 "Integration"): an estimate of the largest
-// eigenvalue magnitude rho of the linearised system. rk4's stability region reaches |h lambda| ~ 2.8 on both the
-// imaginary and the negative real axis (Hairer & Wanner, Solving ODEs II, §IV.2), so h rho <= 2.5 keeps a margin.
+// The largest stable step of the explicit rk4 integrator (SPEC §3 "Integration"), from the extreme eigenvalues of
+// the right-hand side's Jacobian tested against rk4's own stability region.
+//
+// The eigenvalues: Arnoldi Ritz values (Spectra's GenEigsSolver, largest magnitude) on Jacobian-vector products,
+// which are forward differences of the right-hand side about a linearisation state in which every element sits at
+// its stiffest admissible tangent (linearisation_state below): every bed point closed (voids too), every curved
+// pad on its steepest segment, the Hertz contact replaced by the linear contact of its tangent at
+// kContactOverload x the static wheel load. The Jacobian is piecewise constant about that state, so the
+// difference is exact to rounding.
+//
+// The region: R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24; a step h is stable for an eigenvalue lambda when
+// |R(h' lambda)| <= 1 for every 0 < h' <= h (Hairer & Wanner, Solving ODEs II, §IV.2: the region reaches
+// 2.7853 on the negative real axis and 2 sqrt 2 = 2.8284 on the imaginary axis).
+#include <complex>
 #include <string>
+#include <vector>
 
 #include "trackdyn/core/case.hpp"
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/rhs.hpp"
 #include "trackdyn/core/scenario.hpp"
 
 namespace trackdyn::core {
 
-/// The largest h rho accepted for rk4 (SPEC §3).
+/// The largest h rho of the local estimates (highest modes, element rates), used only where the Arnoldi
+/// iteration does not converge: a margin below the region's 2.785 on the real axis.
 inline constexpr double kRk4StabilityLimit = 2.5;
 
-struct StabilityEstimate {
-  double rho = 0;        ///< [1/s]
-  std::string source;    ///< which element sets rho
-  double omega_max = 0;  ///< highest modal frequency [rad/s]
-  double h_rho = 0, h_omega = 0;
-  double h_max = 0;      ///< the largest rk4 step the estimate accepts [s] (what time_step = "auto" starts from)
+/// The wheel load, as a multiple of the static load, at which the Hertz tangent is taken for the estimate. The
+/// Hertz tangent grows like F^(1/3): at 2 x it is 1.26 x the static tangent, the contact frequency 1.12 x.
+inline constexpr double kContactOverload = 2.0;
+
+/// |R(z)| of rk4's stability polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
+double rk4_amplification(std::complex<double> z);
+
+/// The largest h >= 0 with |R(h' lambda)| <= 1 for all 0 < h' <= h [s], for an eigenvalue lambda [1/s]; +inf for
+/// lambda = 0. A real part > 0 (an eigenvalue of an unstable linearisation, or rounding on an undamped mode) is
+/// taken as 0: the integrator cannot be blamed for the growth of the exact solution.
+double rk4_stable_step(std::complex<double> lambda);
+
+/// One Ritz value of the Jacobian and the largest rk4 step it allows.
+struct RitzValue {
+  std::complex<double> lambda;  ///< [1/s]
+  double h_stable = 0;          ///< rk4_stable_step(lambda) [s]
+  std::string block;            ///< the state block (rail0, sleepers, ...) holding most of its Ritz vector
 };
 
-/// Bounds from: the highest rail and sleeper modes; the interface-node rates (k_u + k_b)/(c_u + c_b); the
-/// contact linearised at the static wheel load on an unsprung half-wheelset; a pad on the sleeper's modal mass.
+/// A local estimate: a substructure's highest mode or an element's stiffest rate, for naming what sets the limit.
+struct LocalRate {
+  double rho = 0;  ///< [1/s]
+  std::string source;
+};
+
+struct StabilityEstimate {
+  double rho = 0;          ///< |lambda| of the eigenvalue that sets h_max [1/s]
+  std::complex<double> lambda;  ///< that eigenvalue [1/s]
+  std::string block;       ///< the block holding most of its Ritz vector ("" when a local estimate sets h_max)
+  std::string element;     ///< the local estimate nearest |lambda| (e.g. "railpad damper on the rail")
+  std::string source;      ///< both, in words, for messages
+  double omega_max = 0;    ///< highest modal frequency of the substructures [rad/s]
+  double h_rho = 0, h_omega = 0;  ///< the case's step times rho and omega_max
+  double h_max = 0;        ///< the largest stable rk4 step [s] (what time_step = "auto" starts from)
+  std::vector<RitzValue> ritz;     ///< the converged Ritz values, largest magnitude first
+  std::vector<LocalRate> local;    ///< every local estimate
+  int products = 0;        ///< Jacobian-vector products (right-hand-side calls) spent
+  bool converged = false;  ///< the Arnoldi iteration converged (otherwise the local estimates set h_max)
+};
+
+/// The linearisation state of the estimate and the scenario it goes with (the contact override): rails and sleepers
+/// translated rigidly so that every bed point is closed by a margin and every curved pad sits in the middle of its
+/// steepest segment; support nodes at their static position; the vehicle at rest at zero.
+struct Linearised {
+  Scenario scenario;
+  State x;
+};
+Linearised linearisation_state(const Model& m, const Scenario& scenario);
+
+/// The extreme eigenvalues of the linearised system and the largest stable rk4 step (module comment).
 StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, double time_step);
 
-/// The one step rule that `check` and `run` share: a fixed rk4 step of a dynamic analysis with h rho above
-/// kRk4StabilityLimit is an input error naming the limiting element and the largest accepted step. Adaptive
-/// integrators choose their own steps and pass.
+/// The one step rule that `check` and `run` share: a fixed rk4 step of a dynamic analysis above
+/// estimate_stability's h_max is an input error naming the eigenvalue, the block and element that set it, and
+/// the largest stable step. Adaptive integrators choose their own steps and pass.
 void require_stable_step(const Case& c, const Model& m, const Scenario& scenario);
+/// The same with an estimate already made (check prints it first).
+void require_stable_step(const Case& c, const StabilityEstimate& est);
 
 }  // namespace trackdyn::core

@@ -1,0 +1,124 @@
+// The rk4 step limit (core/stability.hpp): the stability region against its known points, the predicted limit
+// against the measured one on four small cases (bench/cases/stab_*.toml; measured as bench/stable_step does,
+// issue 11's criterion), and the one step rule for `run` on a case whose limit the pad damping sets.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "stable_step_measure.hpp"
+#include "trackdyn/core/case_reader.hpp"
+#include "trackdyn/core/error.hpp"
+#include "trackdyn/core/model_builder.hpp"
+#include "trackdyn/core/simulation.hpp"
+#include "trackdyn/core/stability.hpp"
+
+namespace fs = std::filesystem;
+namespace core = trackdyn::core;
+using Catch::Matchers::Contains;
+
+namespace {
+
+fs::path bench_cases() {
+  const char* src = std::getenv("TRACKDYN_SOURCE_DIR");
+  if (src && *src) return fs::path(src) / "bench" / "cases";
+  return fs::path(__FILE__).parent_path().parent_path().parent_path() / "bench" / "cases";
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The case text with its time_step replaced.
+std::string with_step(std::string text, const std::string& step) {
+  const std::string key = "time_step = \"10 us\"";
+  const auto at = text.find(key);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, key.size(), "time_step = \"" + step + "\"");
+}
+
+}  // namespace
+
+TEST_CASE("rk4 region: the boundary of |R(z)| <= 1, R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24", "[stability]") {
+  // Negative real axis: R(-x) = 1 <=> x^3 - 4 x^2 + 12 x - 24 = 0, x = 2.785293563405282 (Hairer & Wanner II,
+  // §IV.2 Fig. 2.1); imaginary axis: |R(iy)|^2 = 1 - y^6/72 + y^8/576 = 1 at y = 2 sqrt 2.
+  CHECK(core::rk4_stable_step(-1.0) == Approx(2.785293563405282).epsilon(1e-7));
+  CHECK(core::rk4_stable_step(-1e5) * 1e5 == Approx(2.785293563405282).epsilon(1e-7));
+  CHECK(core::rk4_stable_step({0.0, 1.0}) == Approx(std::sqrt(8.0)).epsilon(1e-7));
+  CHECK(core::rk4_stable_step({0.0, -3e4}) * 3e4 == Approx(std::sqrt(8.0)).epsilon(1e-7));
+  CHECK(std::isinf(core::rk4_stable_step(0.0)));
+  // A real part > 0 counts as 0 (the exact solution grows; rk4 is not to blame).
+  CHECK(core::rk4_stable_step({1e-3, 1.0}) == Approx(std::sqrt(8.0)).epsilon(1e-7));
+  // Every ray into the left half-plane: |R| = 1 at the step found, > 1 just past it, < 1 at 0.999 of it.
+  for (int k = 0; k <= 18; ++k) {
+    const double theta = M_PI / 2 + k * (M_PI / 2) / 18;
+    const std::complex<double> mu = std::polar(1.0, theta);
+    const double s = core::rk4_stable_step(mu);
+    INFO("theta = " << theta << ", s = " << s);
+    CHECK(core::rk4_amplification(s * mu) == Approx(1.0).margin(1e-6));
+    CHECK(core::rk4_amplification(1.001 * s * mu) > 1.0);
+    CHECK(core::rk4_amplification(0.999 * s * mu) < 1.0);
+    CHECK(core::rk4_stable_step(std::conj(mu)) == Approx(s).epsilon(1e-12));
+    // the reach along a ray: 2.83 on the imaginary axis, up to 2.95 near 100 degrees, down to 2.62 near 125
+    // degrees, 2.785 on the real axis
+    CHECK(s > 2.61);
+    CHECK(s < 2.96);
+  }
+}
+
+TEST_CASE("stability: the predicted rk4 limit lies in [0.85, 1] x the measured one on four cases",
+          "[verification]") {
+  // Measured: the smallest step that turns the run non-finite or moves its contact-force extremes by more than
+  // 1 % of the static wheel load from a run at half the step (bench/stable_step_measure.hpp), over 0.1 s.
+  // The prediction passes and 1/0.85 of it fails: predicted / measured lies in [0.85, 1].
+  struct Expect {
+    const char* file;
+    const char* block;    // the block holding most of the limiting Ritz vector
+    const char* element;  // the nearest local estimate
+  };
+  const Expect cases[] = {
+      {"stab_rail_modes.toml", "rail", "highest rail mode"},
+      {"stab_pad_damping.toml", "rail", "railpad damper between rail and sleeper"},
+      {"stab_usp_node.toml", "support_nodes", "USP interface node"},
+      {"stab_stiff_contact.toml", "rail", "wheel-rail contact spring"},  // artificial: a linear 20000 kN/mm
+  };
+  for (const Expect& e : cases) {
+    const core::Case c = core::read_case((bench_cases() / e.file).string());
+    const core::BuiltModel b = core::build_model(c);
+    const core::StabilityEstimate est = core::estimate_stability(b.model, b.scenario, c.simulation.time_step);
+    INFO(e.file << ": predicted " << est.h_max * 1e6 << " us, " << est.source);
+    REQUIRE(est.converged);
+    CHECK_THAT(est.block, Contains(e.block));
+    CHECK(est.element == e.element);
+    trackdyn::bench::StepTrial trial(b.model, b.scenario, 0.1);
+    CHECK_FALSE(trial.fails(est.h_max));
+    CHECK(trial.fails(est.h_max / 0.85));
+  }
+}
+
+TEST_CASE("stability: a step beyond the pad-damping limit is refused by run, naming the damper", "[input]") {
+  // The ROSE-like pads (750 kN/mm, 977 kN s/m per seat on rigid sleepers): a real eigenvalue near -4.8e4 1/s
+  // limits rk4 to ~58.5 us. The former estimate (highest rail mode, 2 kHz: h rho <= 2.5) accepted 199 us, and
+  // 100 us diverges.
+  const std::string text = read_text(bench_cases() / "stab_pad_damping.toml");
+  core::RunOptions opt;
+  opt.output = (fs::temp_directory_path() / "trackdyn_stability_refused.h5").string();
+  std::string message;
+  try {
+    core::run_case(core::read_case_string(with_step(text, "100 us"), "pad_damping"), opt);
+  } catch (const trackdyn::InputError& e) {
+    message = e.what();
+  }
+  INFO(message);
+  CHECK_THAT(message, Contains("simulation.time_step: rk4 step too large: 100 us is beyond rk4's stability region"));
+  CHECK_THAT(message, Contains("railpad damper between rail and sleeper"));
+  CHECK_THAT(message, Contains("use at most 58."));
+  CHECK_FALSE(fs::exists(opt.output));
+}
