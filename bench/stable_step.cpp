@@ -43,6 +43,9 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
 
   trackdyn::bench::StepTrial trial(m, sc, seconds);
+  if (std::isfinite(est.h_max))
+    std::printf("at the predicted step: extremes %.3g %% of the static wheel load from a run at half of it\n",
+                100 * trial.deviation(est.h_max));
   double lo = 0.5 * est.h_max, hi = 0;
   if (!std::isfinite(lo)) lo = c.simulation.time_step;
   if (trial.fails(lo)) {

@@ -30,14 +30,17 @@ class StepTrial {
   /// The largest static wheel force [N] (the 1 % criterion's reference).
   double wheel_load() const { return wheel_load_; }
 
-  /// Whether step h [s] fails the criterion above.
-  bool fails(double h) {
+  /// The larger difference of the contact-force extremes at h [s] from those at h/2, over the static wheel load;
+  /// +inf when either run turns non-finite.
+  double deviation(double h) {
     const Outcome a = run(h);
-    if (!a.finite) return true;
+    if (!a.finite) return INFINITY;
     const Outcome b = run(0.5 * h);
-    if (!b.finite) return true;
-    return std::max(std::abs(a.max - b.max), std::abs(a.min - b.min)) > 0.01 * wheel_load_;
+    if (!b.finite) return INFINITY;
+    return std::max(std::abs(a.max - b.max), std::abs(a.min - b.min)) / wheel_load_;
   }
+  /// Whether step h [s] fails the criterion above.
+  bool fails(double h) { return !(deviation(h) <= 0.01); }
 
  private:
   struct Outcome {

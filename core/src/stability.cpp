@@ -51,8 +51,8 @@ constexpr double kClosedMargin = 1e-3;
 /// The finite-difference step, relative to each block's scale (below the margins; rounding ~1e-16/1e-6).
 constexpr double kRelativeStep = 1e-6;
 /// Arnoldi: Ritz values wanted, Krylov dimension, restarts and tolerance (relative to |lambda|).
-constexpr int kRitzValues = 6, kKrylov = 24, kRestarts = 40;
-constexpr double kRitzTolerance = 1e-4;
+constexpr int kRitzValues = 4, kKrylov = 20, kRestarts = 40;
+constexpr double kRitzTolerance = 1e-3;
 /// Below this many states the Jacobian is differenced column by column and solved densely (exact, n products).
 constexpr int kDenseBelow = 200;
 
