@@ -283,11 +283,11 @@ int cmd_check(const CaseArgs& a) {
       warnings.push_back(w);
     }
   }
-  // The limit, the eigenvalue and what sets it (core/stability.hpp); h*rho against rk4_limit = h_max*rho (the
-  // region's reach along that eigenvalue's ray) is the same verdict as time_step against h_max.
-  os << "\nStability: largest stable rk4 step " << est.h_max * 1e6 << " us (set by the " << est.source
-     << "); time_step " << c.simulation.time_step * 1e6 << " us; |lambda| = " << est.rho << " 1/s, h*|lambda| = "
-     << est.h_rho << " (rk4 region there " << est.h_max * est.rho << "); h*omega_max = " << est.h_omega << "; "
+  // The limit, the eigenvalue and what sets it (core/stability.hpp); h*rho against rk4_limit = h_max*rho is the
+  // same verdict as time_step against h_max.
+  os << "\nStability: largest stable rk4 step " << est.h_max * 1e6 << " us (" << kStepMargin
+     << " x the region's limit " << est.h_region * 1e6 << " us, set by the " << est.source << "); time_step "
+     << c.simulation.time_step * 1e6 << " us; |lambda| = " << est.rho << " 1/s, h*|lambda| = " << est.h_rho << " (rk4 region there " << est.h_region * est.rho << "); h*omega_max = " << est.h_omega << "; "
      << est.products << " Jacobian products\n";
   {
     json ritz = json::array();
@@ -299,9 +299,10 @@ int cmd_check(const CaseArgs& a) {
     j["stability"] = {{"rho_per_s", num(est.rho)},
                       {"source", est.source},
                       {"h_rho", num(est.h_rho)},
-                      {"rk4_limit", num(est.h_max * est.rho)},
+                      {"rk4_limit", num(est.h_max * est.rho)},  // the accepted h|lambda|: h_rho > rk4_limit <=> refused
                       {"h_omega_max", num(est.h_omega)},
                       {"h_max_s", num(est.h_max)},
+                      {"h_region_s", num(est.h_region)},
                       {"lambda_re_per_s", num(est.lambda.real())},
                       {"lambda_im_per_s", num(est.lambda.imag())},
                       {"block", est.block},

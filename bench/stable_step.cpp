@@ -35,8 +35,9 @@ int main(int argc, char** argv) {
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::printf("states %d\n", m.layout.size());
-  std::printf("predicted: %.6g us, lambda = %.6g %+.6gi 1/s (%s); %d Jacobian products, %.3g ms (min of 5)\n",
-              est.h_max * 1e6, est.lambda.real(), est.lambda.imag(), est.source.c_str(), est.products, best * 1e3);
+  std::printf("predicted: %.6g us (region's limit %.6g us), lambda = %.6g %+.6gi 1/s (%s); %d Jacobian products, "
+              "%.3g ms (min of 5)\n",
+              est.h_max * 1e6, est.h_region * 1e6, est.lambda.real(), est.lambda.imag(), est.source.c_str(), est.products, best * 1e3);
   for (const core::RitzValue& r : est.ritz)
     std::printf("  ritz %.6g %+.6gi 1/s  h %.6g us  block %s\n", r.lambda.real(), r.lambda.imag(),
                 r.h_stable * 1e6, r.block.c_str());
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
   }
   std::printf("measured: smallest failing step %.6g us (passes at %.6g us), over %g s; static wheel load %.6g kN\n",
               hi * 1e6, lo * 1e6, seconds, trial.wheel_load() / 1e3);
-  std::printf("ratio predicted / measured = %.4f\n", est.h_max / hi);
+  std::printf("ratio predicted / measured = %.4f (region's limit / measured = %.4f)\n", est.h_max / hi,
+              est.h_region / hi);
   return 0;
 }

@@ -262,19 +262,20 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
   std::sort(values.begin(), values.end(),
             [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
 
-  e.h_max = std::numeric_limits<double>::infinity();
+  e.h_region = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < values.size() && j < static_cast<std::size_t>(kRitzValues); ++j) {
     const RitzValue r{values[j].first, rk4_stable_step(values[j].first), dominant_block(m.layout, values[j].second)};
     e.ritz.push_back(r);
-    if (r.h_stable < e.h_max) {
-      e.h_max = r.h_stable;
+    if (r.h_stable < e.h_region) {
+      e.h_region = r.h_stable;
       e.lambda = r.lambda;
       e.rho = std::abs(r.lambda);
       e.block = r.block;
     }
   }
+  e.h_max = kStepMargin * e.h_region;
   if (!e.converged && rho_local > 0) {
-    e.h_max = kRk4StabilityLimit / rho_local;
+    e.h_region = e.h_max = kRk4StabilityLimit / rho_local;
     e.rho = rho_local;
     e.lambda = 0.0;
     e.element = local_source;

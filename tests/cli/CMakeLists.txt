@@ -52,7 +52,7 @@ add_test(NAME cli_step_rule_pad_damping COMMAND sh -c
          "out=$(\"$0\" check \"$1\" --set 'simulation.time_step=\"100 us\"' 2>&1); echo \"check $?\"; echo \"$out\" | tail -n 1; out=$(\"$0\" run \"$1\" --set 'simulation.time_step=\"100 us\"' -o \"$2\" 2>&1); echo \"run $?\"; echo \"$out\" | tail -n 1; test -e \"$2\" && echo written || echo 'no file'"
          ${td} ${PROJECT_SOURCE_DIR}/bench/cases/stab_pad_damping.toml ${CMAKE_CURRENT_BINARY_DIR}/step_rule_pad.h5)
 set_tests_properties(cli_step_rule_pad_damping PROPERTIES PASS_REGULAR_EXPRESSION
-  "check 1\n.*rk4 step too large: 100 us is beyond rk4's stability region, set by the eigenvalue -4[.0-9e+]+ [-+] 0i 1/s \\(mostly in block rail[01]. nearest local estimate: the railpad damper between rail and sleeper\\). use at most 58.[0-9]+ us\nrun 1\n.*rk4 step too large: 100 us.*use at most 58.[0-9]+ us\nno file")
+  "check 1\n.*rk4 step too large: 100 us is beyond rk4's stability region, set by the eigenvalue -4[.0-9e+]+ [-+] 0i 1/s \\(mostly in block rail[01]. nearest local estimate: the railpad damper between rail and sleeper\\). use at most 55.[0-9]+ us\nrun 1\n.*rk4 step too large: 100 us.*use at most 55.[0-9]+ us\nno file")
 # A bare number for a dimensional key is an input error naming the key and an example with a unit.
 add_test(NAME cli_bare_number_exit_1 COMMAND sh -c
          "\"$0\" check \"$1\" --set simulation.speed=100 2>&1; echo \"exit status $?\""

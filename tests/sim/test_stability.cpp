@@ -105,8 +105,8 @@ TEST_CASE("stability: the predicted rk4 limit lies in [0.85, 1] x the measured o
 
 TEST_CASE("stability: a step beyond the pad-damping limit is refused by run, naming the damper", "[input]") {
   // The ROSE-like pads (750 kN/mm, 977 kN s/m per seat on rigid sleepers): a real eigenvalue near -4.8e4 1/s
-  // limits rk4 to ~58.5 us. The former estimate (highest rail mode, 2 kHz: h rho <= 2.5) accepted 199 us, and
-  // 100 us diverges.
+  // puts rk4's region at 58.5 us (measured 58.7 us), 55.6 us accepted. The former estimate (highest rail mode,
+  // 2 kHz: h rho <= 2.5) accepted 199 us, and 100 us diverges.
   const std::string text = read_text(bench_cases() / "stab_pad_damping.toml");
   core::RunOptions opt;
   opt.output = (fs::temp_directory_path() / "trackdyn_stability_refused.h5").string();
@@ -119,6 +119,6 @@ TEST_CASE("stability: a step beyond the pad-damping limit is refused by run, nam
   INFO(message);
   CHECK_THAT(message, Contains("simulation.time_step: rk4 step too large: 100 us is beyond rk4's stability region"));
   CHECK_THAT(message, Contains("railpad damper between rail and sleeper"));
-  CHECK_THAT(message, Contains("use at most 58."));
+  CHECK_THAT(message, Contains("use at most 55."));
   CHECK_FALSE(fs::exists(opt.output));
 }

@@ -27,6 +27,12 @@ namespace trackdyn::core {
 /// iteration does not converge: a margin below the region's 2.785 on the real axis.
 inline constexpr double kRk4StabilityLimit = 2.5;
 
+/// The largest accepted step is this fraction of the region's limit at the Ritz values (h_region). It covers what
+/// the linearisation does not see exactly: the Jacobian moves with the wheels and the loads, and for a lightly
+/// damped top mode the region's reach depends steeply on its damping (2.83 on the imaginary axis, up to 2.95 near
+/// 100 degrees). Measured on 15 cases (VALIDATION.md), the region's limit itself is 0.966-1.000 x the measured one.
+inline constexpr double kStepMargin = 0.95;
+
 /// The wheel load, as a multiple of the static load, at which the Hertz tangent is taken for the estimate. The
 /// Hertz tangent grows like F^(1/3): at 2 x it is 1.26 x the static tangent, the contact frequency 1.12 x.
 inline constexpr double kContactOverload = 2.0;
@@ -60,7 +66,8 @@ struct StabilityEstimate {
   std::string source;      ///< both, in words, for messages
   double omega_max = 0;    ///< highest modal frequency of the substructures [rad/s]
   double h_rho = 0, h_omega = 0;  ///< the case's step times rho and omega_max
-  double h_max = 0;        ///< the largest stable rk4 step [s] (what time_step = "auto" starts from)
+  double h_region = 0;     ///< the largest h inside rk4's region for every Ritz value [s]
+  double h_max = 0;        ///< the largest stable rk4 step [s], kStepMargin x h_region (what "auto" starts from)
   std::vector<RitzValue> ritz;     ///< the converged Ritz values, largest magnitude first
   std::vector<LocalRate> local;    ///< every local estimate
   int products = 0;        ///< Jacobian-vector products (right-hand-side calls) spent
