@@ -1,7 +1,8 @@
 // The largest usable rk4 step of a case, measured (bench/stable_step_measure.hpp: non-finite, or contact-force
 // extremes more than 1 % of the static wheel load from a run at half the step), against the predicted one
 // (core/stability.hpp's h_max). The measured limit is the smallest failing step, found by bisection to 0.5 %,
-// starting from the prediction. The estimate is timed (min of 5 calls).
+// starting from the prediction. The estimate is timed (min of 5 calls; of 20 with seconds = 0, which only times
+// it, with one right-hand-side call for scale).
 // Usage: stable_step CASE.toml [seconds]   (default 0.1 s of simulated time per trial run)
 #include <chrono>
 #include <cmath>
@@ -29,19 +30,35 @@ int main(int argc, char** argv) {
 
   core::StabilityEstimate est;
   double best = INFINITY;
-  for (int k = 0; k < 5; ++k) {
+  const int repeats = seconds > 0 ? 5 : 20;
+  for (int k = 0; k < repeats; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     est = core::estimate_stability(m, sc, c.simulation.time_step);
     best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::printf("states %d\n", m.layout.size());
   std::printf("predicted: %.6g us (region's limit %.6g us), lambda = %.6g %+.6gi 1/s (%s); %d Jacobian products, "
-              "%.3g ms (min of 5)\n",
-              est.h_max * 1e6, est.h_region * 1e6, est.lambda.real(), est.lambda.imag(), est.source.c_str(), est.products, best * 1e3);
+              "%.3g ms (min of %d)\n",
+              est.h_max * 1e6, est.h_region * 1e6, est.lambda.real(), est.lambda.imag(), est.source.c_str(),
+              est.products, best * 1e3, repeats);
   for (const core::RitzValue& r : est.ritz)
     std::printf("  ritz %.6g %+.6gi 1/s  h %.6g us  block %s\n", r.lambda.real(), r.lambda.imag(),
                 r.h_stable * 1e6, r.block.c_str());
   std::fflush(stdout);
+  if (!(seconds > 0)) {
+    trackdyn::core::Workspace ws(m);
+    const trackdyn::core::Rhs rhs(m, sc, ws);
+    trackdyn::core::State x = trackdyn::core::State::Zero(m.layout.size()), d(m.layout.size());
+    double call = INFINITY;
+    for (int k = 0; k < 200; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      rhs(x, d, 0.0);
+      call = std::min(call, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::printf("one right-hand side %.3g us (min of 200); estimate = %.1f right-hand sides\n", call * 1e6,
+                best / call);
+    return 0;
+  }
 
   trackdyn::bench::StepTrial trial(m, sc, seconds);
   if (std::isfinite(est.h_max))
