@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "trackdyn/core/error.hpp"
@@ -114,6 +115,7 @@ class JacobianProduct {
     ++count_;
   }
   int count() const { return count_; }
+  bool finite() const { return f0_.allFinite(); }
 
  private:
   const Rhs& rhs_;
@@ -233,7 +235,10 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
     const Rhs rhs(m, lin.scenario, ws);
     const Eigen::VectorXd scale = scales(m.layout, lin.x, std::max(rho_local, 2 * M_PI * 100.0));
     JacobianProduct op(rhs, lin.x, scale);
-    if (n < kDenseBelow || n < kKrylov + 2) {
+    // A right-hand side that is not finite at the linearisation state (a model the reader let through that
+    // diverges at rest) leaves the local estimates to set the limit.
+    const bool dense = n < kDenseBelow || n < kKrylov + 2;
+    if (op.finite() && dense) {
       Eigen::MatrixXd J(n, n);
       Eigen::VectorXd unit = Eigen::VectorXd::Zero(n);
       for (int j = 0; j < n; ++j) {
@@ -241,20 +246,28 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
         op.perform_op(unit.data(), J.col(j).data());
         unit[j] = 0.0;
       }
-      Eigen::EigenSolver<Eigen::MatrixXd> es(J, true);
-      if (es.info() == Eigen::Success) {
+      Eigen::EigenSolver<Eigen::MatrixXd> es;
+      if (J.allFinite()) es.compute(J, true);
+      if (J.allFinite() && es.info() == Eigen::Success) {
         for (int j = 0; j < n; ++j) values.emplace_back(es.eigenvalues()[j], es.eigenvectors().col(j));
         e.converged = true;
       }
-    } else {
-      Spectra::GenEigsSolver<JacobianProduct> eigs(op, kRitzValues, kKrylov);
-      eigs.init();
-      const Eigen::Index nconv = eigs.compute(Spectra::SortRule::LargestMagn, kRestarts, kRitzTolerance);
-      if (eigs.info() == Spectra::CompInfo::Successful || nconv > 0) {
-        const Eigen::VectorXcd lambda = eigs.eigenvalues();
-        const Eigen::MatrixXcd vectors = eigs.eigenvectors();
-        for (Eigen::Index j = 0; j < lambda.size(); ++j) values.emplace_back(lambda[j], vectors.col(j));
-        e.converged = lambda.size() > 0;
+    } else if (op.finite()) {
+      // Spectra throws where its iteration breaks down (e.g. on a product that is not finite): the local estimates
+      // then set the limit, as they do where it does not converge.
+      try {
+        Spectra::GenEigsSolver<JacobianProduct> eigs(op, kRitzValues, kKrylov);
+        eigs.init();
+        const Eigen::Index nconv = eigs.compute(Spectra::SortRule::LargestMagn, kRestarts, kRitzTolerance);
+        if (nconv > 0) {
+          const Eigen::VectorXcd lambda = eigs.eigenvalues();
+          const Eigen::MatrixXcd vectors = eigs.eigenvectors();
+          for (Eigen::Index j = 0; j < lambda.size(); ++j)
+            if (std::isfinite(std::abs(lambda[j]))) values.emplace_back(lambda[j], vectors.col(j));
+          e.converged = !values.empty();
+        }
+      } catch (const std::exception&) {
+        values.clear();
       }
     }
     e.products = op.count();
@@ -279,7 +292,7 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
     e.rho = rho_local;
     e.lambda = 0.0;
     e.element = local_source;
-    e.source = local_source + " (local estimate: the eigenvalue iteration did not converge)";
+    e.source = local_source + " (local estimate: the eigenvalue iteration gave no value)";
   } else if (e.rho > 0) {
     // The local estimate nearest |lambda| on a log scale names the element.
     double best = std::numeric_limits<double>::infinity();
