@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include "stable_step_measure.hpp"
 #include "trackdyn/core/case_reader.hpp"
@@ -16,6 +17,7 @@
 #include "trackdyn/core/model_builder.hpp"
 #include "trackdyn/core/simulation.hpp"
 #include "trackdyn/core/stability.hpp"
+#include "trackdyn/vehicle/statics.hpp"
 
 namespace fs = std::filesystem;
 namespace core = trackdyn::core;
@@ -121,4 +123,55 @@ TEST_CASE("stability: a step beyond the pad-damping limit is refused by run, nam
   CHECK_THAT(message, Contains("railpad damper between rail and sleeper"));
   CHECK_THAT(message, Contains("use at most 55."));
   CHECK_FALSE(fs::exists(opt.output));
+}
+
+TEST_CASE("stability: the linearisation state closes every bed point and puts curved pads on their steepest segment",
+          "[stability]") {
+  // A pad curve whose steepest segment is its second (300 kN/mm on [1, 2] mm; 50 and 19 kN/mm either side) and a void of 1 mm under sleeper
+  // 6: at the linearisation state every bed point carries load, every pad's own compression e = chi_m - r0 S lies
+  // in (1, 2) mm, and the contact is the linear law of the Hertz tangent at 2 x the static wheel load.
+  const fs::path dir = fs::temp_directory_path() / ("trackdyn_stability_lin_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    std::ofstream csv(dir / "pad.csv");
+    csv << "0,0\n0.001,5e4\n0.002,3.5e5\n0.01,5e5\n";
+  }
+  std::string text = read_text(bench_cases() / "stab_rail_modes.toml");
+  const std::string pad = "pad = { stiffness = \"120 kN/mm\", damping = \"15 kNs/m\" }";
+  const auto at = text.find(pad);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, pad.size(), "pad = { curve = \"pad.csv\", damping = \"15 kNs/m\" }");
+  text += "[[void]]\nsleepers = 6\ngap = \"1 mm\"\n";
+  const core::Case c = core::read_case_string(text, (dir / "case.toml").string());
+  const core::BuiltModel b = core::build_model(c);
+  const core::Model& m = b.model;
+  const core::Linearised lin = core::linearisation_state(m, b.scenario);
+  core::Workspace ws(m);
+  const core::Rhs rhs(m, lin.scenario, ws);
+  core::State d(lin.x.size());
+  rhs(lin.x, d, 0.0);
+  bool void_seen = false;
+  for (int i = 0; i < m.num_sleepers(); ++i)
+    for (std::size_t p = 0; p < m.sleepers[i].bed.size(); ++p) void_seen = void_seen || m.sleepers[i].bed[p].gap > 0;
+  CHECK(void_seen);
+  for (Eigen::Index k = 0; k < ws.bed_force.size(); ++k) {
+    INFO("bed point " << k);
+    CHECK(ws.bed_force[k] > 0.0);
+  }
+  const double r0 = m.rail.residual_flexibility;
+  for (int i = 0; i < m.num_sleepers(); ++i)
+    for (int r = 0; r < 2; ++r) {
+      const double chi_m = ws.seat_u[r][i] - ws.sleeper_seat_u[2 * i + r];
+      // the pad's own compression, as the railpads element finds it (contact::series_pad)
+      const double e = chi_m - r0 * m.sleepers[i].pad.series_spring(chi_m, r0);
+      INFO("sleeper " << i << ", rail " << r << ": e = " << e);
+      CHECK(e > 0.001);
+      CHECK(e < 0.002);
+    }
+  REQUIRE(lin.scenario.contact_override.size() == 1);
+  CHECK(lin.scenario.contact_override[0].model == trackdyn::contact::ContactModel::kLinear);
+  const double load = trackdyn::vehicle::static_wheel_loads(*m.vehicle, true)[0];
+  CHECK(lin.scenario.contact_override[0].linear.stiffness ==
+        Approx(m.contact[0].stiffness_at_load(core::kContactOverload * load)));
+  fs::remove_all(dir);
 }
