@@ -715,12 +715,14 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
   t.check(s.max_frequency <= kMaxModeFrequency, "max_frequency", "in (0, " + format_number(kMaxModeFrequency) + "]",
           s.max_frequency, kFrequency);
   s.damping = read_damping(t, def.damping);
-  const long long bed = t.integer("bed_points", def.bed_points);
-  t.note("bed_points", "", "", "1.." + std::to_string(kMaxBedPoints));
-  if (!t.reported("bed_points") && (bed < 1 || bed > kMaxBedPoints))
+  // Absent: the default rule, decided by the builder (it knows the voids); the resolved case leaves it absent too.
+  const std::optional<long long> bed = t.integer_opt("bed_points");
+  t.note("bed_points", "", "2 at +-L/(2 sqrt 3) for a rigid sleeper without a void, else 20",
+         "1.." + std::to_string(kMaxBedPoints));
+  if (bed && !t.reported("bed_points") && (*bed < 1 || *bed > kMaxBedPoints))
     t.problem("bed_points", "expected an integer in 1.." + std::to_string(kMaxBedPoints) + ", got " +
-                                std::to_string(bed));
-  s.bed_points = static_cast<int>(std::clamp<long long>(bed, 1, kMaxBedPoints));
+                                std::to_string(*bed));
+  if (bed) s.bed_points = static_cast<int>(std::clamp<long long>(*bed, 1, kMaxBedPoints));
   s.support = t.choice("support", {SupportKind::uniform, SupportKind::rail_seats}, def.support);
   // Rigid sleeper (SPEC §3: bounce and roll): by default the uniform bar, m = ρAL, J = mL²/12.
   const double bar_mass = s.density * s.area * s.length;

@@ -4,10 +4,13 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iomanip>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -82,24 +85,15 @@ ModalCoefficients modal_coefficients(const Eigen::VectorXd& omega, const Damping
   return c;
 }
 
-/// Per-section sleeper type: beam modes (Timoshenko, along y) or the two rigid modes.
-SleeperType make_sleeper_type(const SleeperSettings& s, double rail_distance, double omega_pp,
-                              const std::string& name) {
+/// A sleeper type: beam modes (Timoshenko, along y) or the two rigid modes, with its bed points.
+SleeperType make_sleeper_type(const SleeperSettings& s, const BedLayout& layout, double rail_distance,
+                              double omega_pp, const std::string& name) {
   SleeperType t;
   t.name = name;
   const double half = 0.5 * s.length;
   const double y_seat[2] = {-0.5 * rail_distance, 0.5 * rail_distance};
-  // Bed points: uniform = nb equal strips, the point at each strip's centre; rail-seats = under each seat.
-  std::vector<double> bed_y, share;
-  if (s.support == SupportKind::rail_seats) {
-    bed_y = {y_seat[0], y_seat[1]};
-    share = {0.5, 0.5};
-  } else {
-    for (int b = 0; b < s.bed_points; ++b) {
-      bed_y.push_back(-half + (b + 0.5) * s.length / s.bed_points);
-      share.push_back(1.0 / s.bed_points);
-    }
-  }
+  const std::vector<double>& bed_y = layout.y;
+  std::vector<double> share = layout.share;
   const int nb = static_cast<int>(bed_y.size());
   t.bed_share = Eigen::Map<Eigen::VectorXd>(share.data(), nb);
   if (s.model == SleeperModel::rigid) {
@@ -234,7 +228,14 @@ vehicle::VehicleDescription make_vehicle(const VehicleSettings& v, double rail_d
   throw InputError("vehicle.type: unknown");
 }
 
-int bed_points_of(const SleeperSettings& s) { return s.support == SupportKind::rail_seats ? 2 : s.bed_points; }
+/// Per sleeper: whether a void holds it.
+std::vector<bool> void_sleepers(const Case& c, std::size_t ns) {
+  std::vector<bool> out(ns, false);
+  for (const Void& v : c.voids)
+    for (int i : v.sleepers)
+      if (i >= 1 && static_cast<std::size_t>(i) <= ns) out[static_cast<std::size_t>(i - 1)] = true;
+  return out;
+}
 
 std::string bytes_text(double b) {
   std::ostringstream os;
@@ -330,6 +331,25 @@ void check_output_fits(const SizeEstimate& est, const std::string& path) {
                     " free there: free some space, or lower simulation.output_rate");
 }
 
+BedLayout bed_layout(const SleeperSettings& s, double rail_distance, bool has_void) {
+  BedLayout b;
+  if (s.support == SupportKind::rail_seats) {
+    b.y = {-0.5 * rail_distance, 0.5 * rail_distance};
+    b.share = {0.5, 0.5};
+  } else if (!s.bed_points && s.model == SleeperModel::rigid && !has_void) {
+    const double g = 0.5 * s.length / std::sqrt(3.0);  // Gauss-Legendre, 2 points, on [-L/2, L/2]
+    b.y = {-g, g};
+    b.share = {0.5, 0.5};
+  } else {
+    const int n = s.bed_points.value_or(kDefaultBedPoints);
+    for (int k = 0; k < n; ++k) {
+      b.y.push_back(-0.5 * s.length + (k + 0.5) * s.length / n);
+      b.share.push_back(1.0 / n);
+    }
+  }
+  return b;
+}
+
 SizeEstimate estimate_size(const Case& c) {
   constexpr double kDouble = sizeof(double);
   SizeEstimate e;
@@ -339,6 +359,8 @@ SizeEstimate estimate_size(const Case& c) {
   const modes::ModeCountEstimate rail = modes::estimate_modes(rs, length, theory, c.rail.max_frequency);
   e.rail_modes = std::ceil(rail.modes);
   double ns = 0, nodes = 0, shapes = 0;
+  const std::vector<std::size_t> sec_of = sleeper_sections(c.sections);
+  const std::vector<bool> in_void = void_sleepers(c, sec_of.size());
   for (std::size_t s = 0; s < c.sections.size(); ++s) {
     const SleeperSettings& st = sleeper_of(c, s);
     const double n = st.model == SleeperModel::rigid
@@ -346,12 +368,18 @@ SizeEstimate estimate_size(const Case& c) {
                          : std::ceil(modes::estimate_modes(sleeper_section(st), st.length,
                                                            modes::BeamTheory::kTimoshenko, st.max_frequency)
                                          .modes);
-    const double nb = bed_points_of(st), count = c.sections[s].sleepers;
+    const double count = c.sections[s].sleepers;
+    double voided = 0;
+    for (std::size_t i = 0; i < sec_of.size(); ++i) voided += sec_of[i] == s && in_void[i] ? 1.0 : 0.0;
+    const double nb = static_cast<double>(bed_layout(st, c.track.rail_distance, false).y.size());
+    const double nb_void = static_cast<double>(bed_layout(st, c.track.rail_distance, true).y.size());
+    const double points = (count - voided) * nb + voided * nb_void;
     ns += count;
     e.sleeper_modes += count * n;
-    e.bed_points += count * nb;
-    if (c.sections[s].usp) nodes += count * nb;
-    shapes += (5.0 + nb) * n * 2.0;  // seat, moment and bed shapes and their transposes, per type (at most)
+    e.bed_points += points;
+    if (c.sections[s].usp) nodes += points;
+    // seat, moment and bed shapes and their transposes, per type (at most)
+    shapes += (5.0 + nb) * n * 2.0 + (voided > 0 && nb_void != nb ? (5.0 + nb_void) * n * 2.0 : 0.0);
   }
   double nw = 0, bodies = 0, np = static_cast<double>(c.probes.size());
   for (const VehicleSettings& v : c.vehicles) {
@@ -402,6 +430,30 @@ Model track_alone(const Model& m) {
 }
 
 namespace {
+
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Wall and CPU time since the previous lap, appended under a stage's name (ModelInfo::build_seconds).
+class Lap {
+ public:
+  explicit Lap(std::vector<ModelInfo::Stage>& out) : out_(out) {}
+  void operator()(const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    const double cpu = process_cpu_seconds();
+    out_.push_back({stage, std::chrono::duration<double>(now - last_).count(), cpu - last_cpu_});
+    last_ = now;
+    last_cpu_ = cpu;
+  }
+
+ private:
+  std::vector<ModelInfo::Stage>& out_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double last_cpu_ = process_cpu_seconds();
+};
 
 /// The problems build_model finds, thrown together as one InputError (file-less keys).
 struct Problems {
@@ -470,18 +522,21 @@ void build_residual_kernel(const Case& c, const ModelInfo& info, RailModel& rail
 
 /// The rails: free-free beam modes, their table, modal damping, the modes above every sleeper, the modal weight
 /// and the static correction (residual flexibility r0 and the cross terms).
-void build_rail(const Case& c, const ModelInfo& info, double omega_pp, Model& m) {
+void build_rail(const Case& c, const ModelInfo& info, double omega_pp, Model& m, Lap& lap) {
   const modes::BeamSection& rs = info.rail_section;
   const int ns = static_cast<int>(info.sleeper_x.size());
   auto beam = std::make_shared<modes::FreeFreeBeam>(rs, info.rail_length, info.rail_theory,
                                                     c.rail.max_frequency);
   m.rail.beam = beam;
+  lap("rail modes");
   m.rail.table = std::make_shared<modes::ModeTable>(*beam);
+  lap("rail mode table");
   const int nr = beam->size();
   m.rail.coeff = modal_coefficients(beam->omega(), c.rail.damping, omega_pp);
   m.rail.seat_modes.resize(nr, ns);
   for (int i = 0; i < ns; ++i)
     beam->evaluate(info.sleeper_x[i], m.rail.seat_modes.col(i).data(), nullptr, nullptr, nullptr);
+  lap("rail modes at the seats");
   m.rail.gravity = Eigen::VectorXd::Zero(nr);
   m.rail.mass = rs.density * rs.area * info.rail_length;
   m.rail.gravity[0] = kGravity * m.rail.mass * beam->w(0, 0.5 * info.rail_length);
@@ -490,37 +545,47 @@ void build_rail(const Case& c, const ModelInfo& info, double omega_pp, Model& m)
       c.rail.static_correction
           ? residual_flexibility(rs, info.rail_theory, 2.0 * M_PI * c.rail.max_frequency)
           : 0.0;
+  lap("residual flexibility r0");
   if (c.rail.static_correction) build_residual_kernel(c, info, m.rail);
+  lap("residual kernel r(d)");
   m.sleeper_x = info.sleeper_x;
   // The pads near each other on a rail, for the pad-to-pad cross terms r(x_j - x_i) (elements/railpads.cpp).
   for (int i = 0; i < ns; ++i)
     for (int j = i + 1; j < ns && m.sleeper_x[j] - m.sleeper_x[i] < m.rail.kernel_range; ++j)
       m.pad_pairs.push_back({i, j, m.rail.cross_flexibility(m.sleeper_x[j] - m.sleeper_x[i])});
   m.rail_distance = c.track.rail_distance;
+  lap("pad pairs");
 }
 
-/// Sleeper types: one per section with its own [sleeper], one shared by all the others. Returns each section's
-/// type.
-std::vector<int> build_sleeper_types(const Case& c, double omega_pp, Model& m) {
-  std::vector<int> type_of_section(c.sections.size());
-  int default_type = -1;
-  for (std::size_t s = 0; s < c.sections.size(); ++s) {
+/// Sleeper types: one per section with its own [sleeper], one shared by all the others, and beside each one a
+/// variant for the sleepers in a void where bed_layout gives those other bed points. Returns each sleeper's type.
+std::vector<int> build_sleeper_types(const Case& c, const std::vector<bool>& in_void, double omega_pp, Model& m) {
+  const std::vector<std::size_t> sec_of = sleeper_sections(c.sections);
+  // (section with its own [sleeper], or -1 for the shared one; in a void) -> type
+  std::map<std::pair<long, bool>, int> type_of;
+  std::vector<int> type_of_sleeper(sec_of.size());
+  for (std::size_t i = 0; i < sec_of.size(); ++i) {
+    const std::size_t s = sec_of[i];
     const bool own = c.sections[s].sleeper.has_value();
-    if (!own && default_type >= 0) {
-      type_of_section[s] = default_type;
-      continue;
+    const SleeperSettings& st = sleeper_of(c, s);
+    const BedLayout plain = bed_layout(st, c.track.rail_distance, false);
+    const bool variant = in_void[i] && bed_layout(st, c.track.rail_distance, true).y.size() != plain.y.size();
+    const std::pair<long, bool> key{own ? static_cast<long>(s) : -1L, variant};
+    auto it = type_of.find(key);
+    if (it == type_of.end()) {
+      const std::string name = std::string(own ? c.sections[s].name : "default") + (variant ? " (void)" : "");
+      it = type_of.emplace(key, static_cast<int>(m.sleeper_types.size())).first;
+      m.sleeper_types.push_back(make_sleeper_type(st, variant ? bed_layout(st, c.track.rail_distance, true) : plain,
+                                                  c.track.rail_distance, omega_pp, name));
     }
-    type_of_section[s] = static_cast<int>(m.sleeper_types.size());
-    if (!own) default_type = type_of_section[s];
-    m.sleeper_types.push_back(make_sleeper_type(sleeper_of(c, s), c.track.rail_distance, omega_pp,
-                                                own ? c.sections[s].name : "default"));
+    type_of_sleeper[i] = it->second;
   }
 
   for (SleeperType& t : m.sleeper_types) {
     t.seat_tr = t.seat.transpose();
     t.bed_tr = t.bed.transpose();
   }
-  return type_of_section;
+  return type_of_sleeper;
 }
 
 /// The voids, per sleeper: the clearance, the state it is given in, and whether the sleeper has a void.
@@ -553,7 +618,7 @@ struct SleeperCounts {
 };
 
 /// Sleepers, pads, bed points (each with its void's clearance) and support nodes.
-SleeperCounts place_sleepers(const Case& c, const ModelInfo& info, const std::vector<int>& type_of_section,
+SleeperCounts place_sleepers(const Case& c, const ModelInfo& info, const std::vector<int>& type_of_sleeper,
                              const Voids& voids, Model& m) {
   const std::vector<std::size_t> sec_of = sleeper_sections(c.sections);
   const int ns = static_cast<int>(info.sleeper_x.size());
@@ -564,7 +629,7 @@ SleeperCounts place_sleepers(const Case& c, const ModelInfo& info, const std::ve
     SleeperSite site;
     site.x = info.sleeper_x[i];
     site.section = static_cast<int>(sec_of[i]);
-    site.type = type_of_section[sec_of[i]];
+    site.type = type_of_sleeper[static_cast<std::size_t>(i)];
     site.q_offset = q_offset;
     const SleeperType& type = m.sleeper_types[site.type];
     q_offset += type.size();
@@ -844,12 +909,15 @@ BuiltModel build_model(const Case& c) {
   Model& m = out.model;
   ModelInfo& info = out.info;
   Problems problem{c, {}};
+  Lap lap(info.build_seconds);
   check_sizes(c, info, problem);
   const double omega_pp = resolve_rail(c, info);
-  build_rail(c, info, omega_pp, m);
-  const std::vector<int> type_of_section = build_sleeper_types(c, omega_pp, m);
+  lap("sizes and rail section");
+  build_rail(c, info, omega_pp, m, lap);
   const Voids voids = place_voids(c, info.sleeper_x);
-  const SleeperCounts counts = place_sleepers(c, info, type_of_section, voids, m);
+  const std::vector<int> type_of_sleeper = build_sleeper_types(c, voids.hanging, omega_pp, m);
+  const SleeperCounts counts = place_sleepers(c, info, type_of_sleeper, voids, m);
+  lap("sleepers and bed points");
   const std::vector<WheelSource> wheel_of_body = build_vehicle(c, m);
   build_contact(c, info, wheel_of_body, m, problem);
   plan_run(c, m, info, out.scenario, problem);
@@ -859,7 +927,9 @@ BuiltModel build_model(const Case& c) {
   validate_elements(m, problem);
   problem.throw_if_any();
   m.layout = StateLayout(m.rail.size(), counts.modes, counts.nodes, m.vehicle->num_dofs());
+  lap("vehicle, contact, run, excitation");
   solve_voids(voids, out.scenario, m, info);
+  lap("voids (track statics)");
   return out;
 }
 

@@ -56,7 +56,7 @@ TEST_CASE("case: every default of SPEC §4", "[unit][case]") {
   CHECK(near(sl.shear_coefficient, 0.833));
   CHECK(near(sl.damping.ratio, 0.02));
   CHECK(near(sl.max_frequency, 2000.0));
-  CHECK(sl.bed_points == 20);
+  CHECK_FALSE(sl.bed_points);  // absent: the builder's rule (bed_layout)
   CHECK(sl.support == SupportKind::uniform);
   CHECK(trackdyn::test::close(sl.mass, 2500.0 * 0.0415 * 2.6, 1e-14));  // ρAL, two products
 

@@ -8,7 +8,7 @@ trackdyn_add_test(test_sim
     test_symmetry.cpp
     test_contact_loss.cpp
     test_hanging.cpp test_filter.cpp
-    test_train_contact.cpp test_sizes.cpp test_scenario.cpp test_toy_element.cpp
+    test_train_contact.cpp test_sizes.cpp test_scenario.cpp test_toy_element.cpp test_bed_points.cpp
   LIBS trackdyn_core
   TIERS fast verification
 )

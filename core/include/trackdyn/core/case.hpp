@@ -77,6 +77,9 @@ constexpr double kMaxModeFrequency = 20e3;
 /// Most sleeper.bed_points: 1000 points on a 2.6 m sleeper are 2.6 mm apart, about 100 per bending wavelength of
 /// a concrete sleeper at 20 kHz (0.26 m); more refine nothing and multiply the support states.
 constexpr int kMaxBedPoints = 1000;
+/// sleeper.bed_points where the default rule asks for equal strips: a beam sleeper on a uniform bed, and a rigid
+/// one under which a void's gap opens and closes along the sleeper (model_builder.hpp, bed_points_for).
+constexpr int kDefaultBedPoints = 20;
 
 /// Rail: a profile from the built-in library by name; explicit values override it (resolved by the
 /// lead).
@@ -109,7 +112,9 @@ struct SleeperSettings {
   double shear_coefficient = 0.833;  ///< [-], in (0, 1]
   DampingSettings damping{0.02, DampingKind::constant, std::nullopt};
   double max_frequency = 2000.0;  ///< [Hz], in (0, kMaxModeFrequency]
-  int bed_points = 20;            ///< Winkler bed points (support = uniform), in 1..kMaxBedPoints
+  /// Winkler bed points (support = uniform), in 1..kMaxBedPoints: that many equal strips, each point at its
+  /// strip's centre. nullopt: the default rule (model_builder.hpp, bed_points_for).
+  std::optional<int> bed_points;
   SupportKind support = SupportKind::uniform;
   double mass = 0.0;  ///< rigid [kg], > 0; default ρ·A·length
   double roll_inertia =

@@ -42,6 +42,25 @@ double free_disk(const std::string& path);
 /// OutputError (exit 3) when the run file of `est` cannot fit the free space at `path`.
 void check_output_fits(const SizeEstimate& est, const std::string& path);
 
+/// A sleeper's bed points: their positions along the sleeper from its centre [m] and each one's share of the
+/// per-sleeper support stiffness and damping (the shares sum to 1).
+struct BedLayout {
+  std::vector<double> y, share;
+};
+/// The bed points of a sleeper (SPEC §3, sleeper.bed_points):
+/// - support = "rail-seats": one point under each rail seat, half each.
+/// - bed_points given: that many equal strips, each point at its strip's centre.
+/// - otherwise a rigid sleeper without a void: the two-point Gauss rule, y = +-L/(2 sqrt 3), half each. A rigid
+///   sleeper moves in bounce z and roll phi only, and a linear bed's work on it is the integral of
+///   (k/L)(z + y phi)^2 over the length, a quadratic in y: the two Gauss points integrate it exactly (bounce
+///   stiffness k, roll stiffness k L^2/12, the same for the damping; the 20 strips' midpoint rule gives
+///   k L^2/12 (1 - 1/20^2)). A tensionless bed stays exact while the whole bed is in contact or all of it has
+///   lifted.
+/// - otherwise (a beam sleeper, or a rigid one with a void, a single gap or a gap_from/gap_to ramp: the gap
+///   closes where z + y phi reaches it, so the bed is not linear in z and phi and its contact length matters)
+///   kDefaultBedPoints equal strips.
+BedLayout bed_layout(const SleeperSettings& s, double rail_distance, bool has_void);
+
 /// What the builder resolved, for `check`, the HDF5 attributes and the summary.
 struct ModelInfo {
   modes::BeamSection rail_section;
@@ -60,6 +79,12 @@ struct ModelInfo {
   Eigen::MatrixXd probe_w;         ///< rail modes at each probe (n x np)
   std::vector<int> probe_rail;
   SizeEstimate size;               ///< checked against the machine before the model was built
+  /// Each stage of build_model, in order: its name, wall and process CPU time [s] (bench/first_step prints them).
+  struct Stage {
+    std::string name;
+    double wall = 0, cpu = 0;
+  };
+  std::vector<Stage> build_seconds;
 };
 
 struct BuiltModel {
