@@ -1,7 +1,10 @@
 #include "trackdyn/core/residual_flexibility.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+
+#include <Eigen/Core>
 
 namespace trackdyn::core {
 
@@ -24,7 +27,9 @@ Branches branches(const modes::BeamSection& s, double k) {
   const double b = kga * k / std::sqrt(ra * ri);
   const double d = (ei * k * k + kga) / ri;
   const double mean = 0.5 * (a + d);
-  const double rad = std::hypot(0.5 * (a - d), b);
+  // sqrt, not std::hypot (several times slower, and the kernel's quadrature calls this 160 000 times): the
+  // squares stay below 1e30 for k <= 5000 rad/m on any rail section.
+  const double rad = std::sqrt(0.25 * (a - d) * (a - d) + b * b);
   Branches out;
   out.lambda = {mean - rad, mean + rad};
   for (int i = 0; i < 2; ++i) {
@@ -118,6 +123,8 @@ std::vector<double> residual_kernel(const modes::BeamSection& s, modes::BeamTheo
                                                0.3478548451374538};
   const double dk = 0.25, k_end = 5000.0;
   const int nb = theory == modes::BeamTheory::kEulerBernoulli ? 1 : 2;
+  // The quadrature nodes k and weights first, then the sums over them for each d_j.
+  std::vector<double> kk, wk;
   for (int b = 0; b < nb; ++b) {
     double k0;
     if (theory == modes::BeamTheory::kEulerBernoulli) {
@@ -135,12 +142,34 @@ std::vector<double> residual_kernel(const modes::BeamSection& s, modes::BeamTheo
           const Branches br = branches(s, k);
           g = br.weight[b] / br.lambda[b];
         }
-        const double wgt = 0.5 * dk * gw[i] * g / kPi;
-        for (int j = 0; j < nd; ++j) {
-          r[static_cast<std::size_t>(j)] += wgt * std::cos(k * j * step);
-          dr[static_cast<std::size_t>(j)] -= wgt * k * std::sin(k * j * step);
-        }
+        kk.push_back(k);
+        wk.push_back(0.5 * dk * gw[i] * g / kPi);
       }
+    }
+  }
+  // cos(k d_j) and sin(k d_j), d_j = j step, by rotation: (c, s)_{j+1} = (c, s)_j e^{i k step}, two trig calls
+  // per node instead of two per node and d (160 000 nodes x 91 d took ~0.5 s). The rounding error grows like
+  // j eps (<= 1e-14 relative at j = 90), far below the quadrature's 1e-10.
+  // The sums over the nodes are Eigen reductions (SIMD, in its own order of additions).
+  // Blocks of kBlock nodes, each rotated through every d_j while it sits in the L1 cache (all nodes at once
+  // streamed ~10 MB from memory per d_j).
+  constexpr Eigen::Index kBlock = 512;
+  const Eigen::Index nk = static_cast<Eigen::Index>(kk.size());
+  Eigen::ArrayXd c(kBlock), sn(kBlock), next(kBlock), c1(kBlock), s1(kBlock), wk_k(kBlock);
+  for (Eigen::Index q0 = 0; q0 < nk; q0 += kBlock) {
+    const Eigen::Index len = std::min(kBlock, nk - q0);
+    const Eigen::Map<const Eigen::ArrayXd> k(kk.data() + q0, len), w(wk.data() + q0, len);
+    c1.head(len) = (k * step).cos();
+    s1.head(len) = (k * step).sin();
+    wk_k.head(len) = w * k;
+    c.head(len).setOnes();
+    sn.head(len).setZero();
+    for (int j = 0; j < nd; ++j) {
+      r[static_cast<std::size_t>(j)] += (w * c.head(len)).sum();
+      dr[static_cast<std::size_t>(j)] -= (wk_k.head(len) * sn.head(len)).sum();
+      next.head(len) = c.head(len) * c1.head(len) - sn.head(len) * s1.head(len);
+      sn.head(len) = sn.head(len) * c1.head(len) + c.head(len) * s1.head(len);
+      c.head(len) = next.head(len);
     }
   }
   if (slope) *slope = dr;
