@@ -33,8 +33,8 @@ double moment(const BedLayout& b, int p) {
   return m;
 }
 
-/// Rigid sleepers, uniform bed, a void under sleepers 4..5, unless `sleeper` says otherwise.
-std::string bed_case(const std::string& sleeper) {
+/// Rigid sleepers, uniform bed, a void under sleepers 4..5 (`gap`: its gap keys), unless `sleeper` says otherwise.
+std::string bed_case(const std::string& sleeper, const std::string& gap = "gap = \"1 mm\"") {
   return std::string(R"(title = "bed points"
 [simulation]
 speed = "100 km/h"
@@ -55,7 +55,7 @@ pad = { stiffness = "120 kN/mm", damping = "15 kNs/m" }
 ballast = { stiffness = "200 kN/mm", damping = "60 kNs/m", tensionless = false }
 [[void]]
 sleepers = "4..5"
-gap = "1 mm"
+)" + gap + R"(
 [vehicle]
 type = "wheelset"
 wheelset = { mass = "1.8 t", radius = "0.46 m" }
@@ -128,6 +128,11 @@ TEST_CASE("bed points: the built model's rigid sleepers, their bed stiffness in 
   CHECK(std::abs(kb(0, 1)) <= 1e-14 * kb(0, 0));
   CHECK(cb(0, 0) == Approx(c / mass).epsilon(1e-14));
   CHECK(cb(1, 1) == Approx(c * kLength * kLength / 12.0 / inertia).epsilon(1e-14));
+
+  // a ramp is a void too
+  const trackdyn::core::Model ramp = trackdyn::test::build(
+      bed_case("model = \"rigid\"\nmass = \"280 kg\"", "gap_from = \"0.5 mm\"\ngap_to = \"1 mm\"")).model;
+  CHECK(ramp.n_bed_points == 10 * 2 + 2 * 20);
 
   // bed_points given: that many strips on every sleeper, void or not; a beam sleeper keeps its 20
   const trackdyn::core::Model given =
