@@ -12,3 +12,7 @@ target_link_libraries(rhs_bench PRIVATE trackdyn_core benchmark::benchmark track
 # The largest stable rk4 step of a case, by bisection (no Google Benchmark; see its file comment).
 add_executable(stable_step stable_step.cpp)
 target_link_libraries(stable_step PRIVATE trackdyn_core trackdyn_warnings)
+
+# Time to the first step: read, build and statics of a case (no Google Benchmark; see its file comment).
+add_executable(static_bench static_bench.cpp)
+target_link_libraries(static_bench PRIVATE trackdyn_core trackdyn_warnings)

@@ -10,6 +10,7 @@ add_library(trackdyn_core
   src/substructures/rails.cpp
   src/substructures/sleepers.cpp
   src/substructures/vehicle.cpp
+  src/tangent.cpp
   src/static_solver.cpp
   src/model_builder.cpp
   src/filter.cpp

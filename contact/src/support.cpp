@@ -66,6 +66,32 @@ SupportResponse evaluate(const SupportPoint& p, double z_s, double zdot_s, doubl
   return r;
 }
 
+SupportTangent tangent(const SupportPoint& p, double z_s, double zdot_s, double z_n) {
+  SupportTangent t;
+  const bool bilateral = p.bilateral();
+  if (!p.has_usp) {
+    if (bilateral || (z_s >= p.gap && p.k_ballast * (z_s - p.gap) + p.c_ballast * zdot_s >= 0.0))
+      t.force_zs = p.k_ballast;
+    return t;
+  }
+  if (!p.node_is_state()) {
+    if (bilateral || z_s >= p.gap) t.force_zs = p.k_usp * p.k_ballast / (p.k_usp + p.k_ballast);
+    return t;
+  }
+  const double c = p.c_usp + p.c_ballast;
+  const double rate_closed = (p.k_usp * (z_s - z_n) + p.c_usp * zdot_s - p.k_ballast * (z_n - p.gap)) / c;
+  if (bilateral || (z_n >= p.gap && p.k_ballast * (z_n - p.gap) + p.c_ballast * rate_closed >= 0.0)) {
+    t.rate_zs = p.k_usp / c;
+    t.rate_zn = -(p.k_usp + p.k_ballast) / c;
+    t.force_zs = p.c_ballast * t.rate_zs;
+    t.force_zn = p.k_ballast + p.c_ballast * t.rate_zn;
+  } else {
+    t.rate_zs = p.k_usp / p.c_usp;
+    t.rate_zn = -t.rate_zs;
+  }
+  return t;
+}
+
 double static_force(const SupportPoint& p, double z_s, double* tangent) {
   const double k_eq =
       p.has_usp ? p.k_usp * p.k_ballast / (p.k_usp + p.k_ballast) : p.k_ballast;

@@ -5,20 +5,12 @@
 #include <vector>
 
 #include "trackdyn/core/error.hpp"
+#include "trackdyn/core/tangent.hpp"
 #include "trackdyn/vehicle/statics.hpp"
 
 namespace trackdyn::core {
 
 namespace {
-
-/// The unknowns are the displacement and first-order blocks of the layout (BlockKind); each one's equation is
-/// the rate of its velocity partner, or its own rate.
-struct Unknowns {
-  std::vector<int> state_index;  ///< state index of each unknown
-  std::vector<int> rate_index;   ///< index in dxdt of the matching equation (acceleration or node rate)
-  Eigen::VectorXd scale;         ///< converts each residual to a force [N]
-  Eigen::VectorXd typical;       ///< size of the unknown for a 1 mm displacement (finite-difference step)
-};
 
 /// Per state entry: the factor that turns its equation's residual into a force [N] (modal: sqrt(modal mass);
 /// vehicle: the coordinate's mass; interface node: its damping c_u + c_b, the node's rate times it is a force).
@@ -30,26 +22,30 @@ Eigen::VectorXd residual_scales(const Model& m) {
   return s;
 }
 
-Unknowns unknowns(const Model& m) {
-  const StateLayout& L = m.layout;
-  const Eigen::VectorXd weight = residual_scales(m);
-  Unknowns u;
-  std::vector<double> scale, typical;
-  for (const Block& b : L.blocks()) {
-    if (b.kind == BlockKind::kVelocity) continue;
-    const int rate = b.kind == BlockKind::kDisplacement ? L.blocks()[static_cast<std::size_t>(b.partner)].offset
-                                                        : b.offset;
-    for (int i = 0; i < b.size; ++i) {
-      u.state_index.push_back(b.offset + i);
-      u.rate_index.push_back(rate + i);
-      scale.push_back(weight[b.offset + i]);
-      // a modal coordinate of a 1 mm displacement is 1e-3 sqrt(modal mass); others are in metres (or radians)
-      typical.push_back(b.modal ? 1e-3 * weight[b.offset + i] : 1e-3);
-    }
+/// The reference Jacobian (StaticOptions::finite_difference_jacobian): forward differences of the rates over every
+/// unknown, step 1e-7 of the larger of |x| and a 1 mm displacement (1e-3 sqrt(modal mass) for a modal coordinate,
+/// 1e-3 m or rad otherwise). Leaves the workspace at x.
+Eigen::MatrixXd finite_difference_jacobian(const Model& m, const Rhs& rhs, const Tangent& J,
+                                           const Eigen::VectorXd& weight, const State& x, double t) {
+  const int n = J.size();
+  std::vector<char> modal(static_cast<std::size_t>(x.size()), 0);
+  for (const Block& b : m.layout.blocks())
+    for (int i = 0; i < b.size; ++i) modal[static_cast<std::size_t>(b.offset + i)] = b.modal ? 1 : 0;
+  State dxdt(x.size()), dxdt_p(x.size());
+  rhs(x, dxdt, t);
+  Eigen::MatrixXd jac(n, n);
+  State xp = x;
+  for (int j = 0; j < n; ++j) {
+    const int k = J.state_index(j);
+    const double typical = modal[static_cast<std::size_t>(k)] ? 1e-3 * weight[k] : 1e-3;
+    const double h = 1e-7 * std::max(std::abs(x[k]), typical);
+    xp[k] = x[k] + h;
+    rhs(xp, dxdt_p, t);
+    for (int i = 0; i < n; ++i) jac(i, j) = (dxdt_p[J.rate_index(i)] - dxdt[J.rate_index(i)]) / h;
+    xp[k] = x[k];
   }
-  u.scale = Eigen::Map<Eigen::VectorXd>(scale.data(), static_cast<Eigen::Index>(scale.size()));
-  u.typical = Eigen::Map<Eigen::VectorXd>(typical.data(), static_cast<Eigen::Index>(typical.size()));
-  return u;
+  rhs(x, dxdt, t);
+  return jac;
 }
 
 }  // namespace
@@ -60,29 +56,46 @@ double total_weight(const Model& m, const Scenario& scenario) {
   return std::max(w, 1.0);
 }
 
+void assemble_tangent(const Model& m, const Scenario& scenario, const Workspace& ws, const State& x, double t,
+                      Tangent& J) {
+  J.clear();
+  for (const auto& sub : m.substructures) sub->add_tangent(m, scenario, x, J);
+  for (const auto& el : m.elements) el->add_tangent(m, scenario, x, t, ws, J);
+}
+
 namespace {
 
 StaticResult newton_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
-                           const StaticOptions& options) {
+                           const StaticOptions& options, Tangent& J) {
   const StateLayout& L = m.layout;
-  const Unknowns u = unknowns(m);
-  const int n = static_cast<int>(u.state_index.size());
+  const int n = J.size();
+  const Eigen::VectorXd weight = residual_scales(m);
+  Eigen::VectorXd scale(n);  // the residual of unknown j's equation in N is its rate times scale[j]
+  for (int j = 0; j < n; ++j) scale[j] = weight[J.state_index(j)];
   const Rhs rhs(m, scenario, ws);
   for (const Block& b : L.blocks())  // at rest
     if (b.kind == BlockKind::kVelocity) x.segment(b.offset, b.size).setZero();
 
   State dxdt(L.size());
   Eigen::VectorXd res(n), res_trial(n), dq(n);
-  Eigen::MatrixXd jac(n, n);
   auto residual = [&](const State& s, Eigen::VectorXd& out) {
     rhs(s, dxdt, t);
-    for (int i = 0; i < n; ++i) out[i] = dxdt[u.rate_index[i]] * u.scale[i];
+    for (int i = 0; i < n; ++i) out[i] = dxdt[J.rate_index(i)] * scale[i];
   };
   auto closed_set = [&]() {
     std::vector<bool> c;
     for (int j = 0; j < ws.contact_force.size(); ++j) c.push_back(ws.contact_force[j] > 0);
     for (int j = 0; j < ws.bed_force.size(); ++j) c.push_back(ws.bed_force[j] != 0);
     return c;
+  };
+  // The unknown with the weakest column of the force-scaled Jacobian is the one nothing holds.
+  auto singular = [&](const Eigen::MatrixXd& jac) {
+    Eigen::Index weakest = 0;
+    (scale.asDiagonal() * jac).colwise().norm().minCoeff(&weakest);
+    const std::string block = L.block_of(J.state_index(static_cast<int>(weakest)));
+    return NumericalError("static equilibrium: singular Jacobian in block " + block +
+                              " (a body or mode without support?)",
+                          t, block, 0.0);
   };
 
   StaticResult result;
@@ -95,32 +108,22 @@ StaticResult newton_static(const Model& m, const Scenario& scenario, Workspace& 
     result.iterations = it;
     result.residual = res.cwiseAbs().maxCoeff();
     if (result.residual <= tol && !active_changed) return result;
-    // Jacobian by forward differences, step relative to the state's scale.
-    State xp = x;
-    for (int j = 0; j < n; ++j) {
-      const int k = u.state_index[j];
-      const double h = 1e-7 * std::max(std::abs(x[k]), u.typical[j]);
-      xp[k] = x[k] + h;
-      residual(xp, res_trial);
-      jac.col(j) = (res_trial - res) / h;
-      xp[k] = x[k];
-    }
-    dq = jac.partialPivLu().solve(-res);
-    if (!dq.allFinite()) {
-      // The unknown with the weakest column is the one nothing holds (an unsupported body or mode).
-      Eigen::Index weakest = 0;
-      jac.colwise().norm().minCoeff(&weakest);
-      const std::string block = L.block_of(u.state_index[static_cast<std::size_t>(weakest)]);
-      throw NumericalError("static equilibrium: singular Jacobian in block " + block +
-                               " (a body or mode without support?)",
-                           t, block, 0.0);
+    // The Newton step on the rates: J dq = −rates (the workspace holds the right-hand side at x).
+    const Eigen::VectorXd rates = res.cwiseQuotient(scale);
+    if (options.finite_difference_jacobian) {
+      const Eigen::MatrixXd jac = finite_difference_jacobian(m, rhs, J, weight, x, t);
+      dq = jac.partialPivLu().solve(-rates);
+      if (!dq.allFinite()) throw singular(jac);
+    } else {
+      assemble_tangent(m, scenario, ws, x, t, J);
+      if (!J.solve(-rates, dq)) throw singular(J.dense());
     }
     // Backtracking line search on the residual norm.
     const double r0 = res.squaredNorm();
     double step = 1.0;
     State x_trial = x;
     for (int ls = 0; ls < 30; ++ls) {
-      for (int i = 0; i < n; ++i) x_trial[u.state_index[i]] = x[u.state_index[i]] + step * dq[i];
+      for (int i = 0; i < n; ++i) x_trial[J.state_index(i)] = x[J.state_index(i)] + step * dq[i];
       residual(x_trial, res_trial);
       if (res_trial.squaredNorm() < (1.0 - 1e-4 * step) * r0 || res_trial.squaredNorm() <= tol * tol)
         break;
@@ -136,17 +139,17 @@ StaticResult newton_static(const Model& m, const Scenario& scenario, Workspace& 
   Eigen::Index worst = 0;
   result.residual = res.cwiseAbs().maxCoeff(&worst);
   if (result.residual <= tol) return result;
+  const std::string block = L.block_of(J.state_index(static_cast<int>(worst)));
   throw NumericalError("static equilibrium did not converge: largest residual " +
-                           std::to_string(result.residual) + " N in block " +
-                           L.block_of(u.state_index[static_cast<std::size_t>(worst)]),
-                       t, L.block_of(u.state_index[static_cast<std::size_t>(worst)]),
-                       result.residual);
+                           std::to_string(result.residual) + " N in block " + block,
+                       t, block, result.residual);
 }
 
 }  // namespace
 
 StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& ws, State& x, double t,
                           const StaticOptions& options) {
+  Tangent J(m);  // (its point basis serves both stages: the points depend on t only)
   // A cold start (no wheel in contact) with Hertz contact: at delta = 0 the Hertz stiffness 1.5 C_H delta^0.5
   // is 0, so the Newton Jacobian sees a vehicle floating on nothing and its first steps are unreliable (it
   // failed for some USP cases). The state is first solved with a bilateral linear contact of the Hertz secant
@@ -168,14 +171,14 @@ StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& w
       for (int k = 0; k < nw; ++k) linear.contact_override.push_back(scenario.contact(m, k).secant_at_load(f));
       State trial = x;  // (ws is only a buffer: the Hertz solve below overwrites it)
       try {
-        newton_static(m, linear, ws, trial, t, options);
+        newton_static(m, linear, ws, trial, t, options, J);
         x = trial;
       } catch (const NumericalError&) {
         // keep x: the Hertz solve below starts cold and reports its own failure
       }
     }
   }
-  return newton_static(m, scenario, ws, x, t, options);
+  return newton_static(m, scenario, ws, x, t, options, J);
 }
 
 }  // namespace trackdyn::core

@@ -15,6 +15,7 @@ trackdyn_add_test(test_sim
 
 # Further verification programs, one source file each.
 trackdyn_add_test(test_moving_fe SOURCES test_moving_fe.cpp LIBS trackdyn_core TIERS verification)
+trackdyn_add_test(test_tangents SOURCES test_tangents.cpp LIBS trackdyn_core TIERS verification)
 trackdyn_add_test(test_static_analysis SOURCES test_static_analysis.cpp LIBS trackdyn_core TIERS verification)
 trackdyn_add_test(test_integrators SOURCES test_integrators.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_receptance SOURCES test_receptance.cpp LIBS trackdyn_core TIERS fast verification)

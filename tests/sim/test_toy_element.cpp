@@ -19,6 +19,7 @@
 #include "trackdyn/core/rhs.hpp"
 #include "trackdyn/core/static_solver.hpp"
 #include "trackdyn/core/stability.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace {
 
@@ -36,6 +37,11 @@ class ToySpring final : public core::Element {
     const double f = k_ * (a_.displacement(x) - b_.displacement(x)) + c_ * (a_.velocity(x) - b_.velocity(x));
     a_.add_force(-f, ws.force);
     b_.add_force(f, ws.force);
+  }
+  // J += −k d d^T, d = p_a − p_b
+  void add_tangent(const core::Model&, const core::Scenario&, const core::State&, double, const core::Workspace&,
+                   core::Tangent& J) const override {
+    J.add_spring(a_, b_, k_);
   }
   core::StiffestRate stiffest_rate(const core::Model&, const core::Scenario&) const override {
     return {std::sqrt(k_ * (a_.phi.squaredNorm() + b_.phi.squaredNorm())), "toy spring"};

@@ -10,6 +10,7 @@
 
 #include "../builtin_parts.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace trackdyn::core {
 
@@ -74,6 +75,21 @@ class Railpads final : public Element {
       Map<MatrixXd> f(w.force.data() + L.sleeper_v() + run.q_offset, type.size(), run.count);
       f.noalias() += type.seat_tr * Map<const MatrixXd>(w.pad_force.data() + 2 * run.first, 2, run.count);
     }
+  }
+
+  // dS_i = k_s,i dχ_i − k_s,i r_ij k_s,j dχ_j (k_s = dS/dχ_m, series_pad; a curve's k_s is constant on each
+  // segment), the force −d_i S_i on the rail and seat, d = rail − seat: J += −k_s d d^T per pad and
+  // + k_s,i k_s,j r_ij (d_i d_j^T + d_j d_i^T) per pair. The wheels add their share of the pad forces (wheel_rail.cpp).
+  void add_tangent(const Model& m, const Scenario&, const State&, double, const Workspace& w,
+                   Tangent& J) const override {
+    for (int i = 0; i < m.num_sleepers(); ++i)
+      for (int r = 0; r < 2; ++r) J.add_spring(rail_seat_point(m, i, r), seat_point(m, i, r), w.pad_k[2 * i + r]);
+    for (const Model::PadPair& pp : m.pad_pairs)
+      for (int r = 0; r < 2; ++r) {
+        const double c = w.pad_k[2 * pp.i + r] * w.pad_k[2 * pp.j + r] * pp.r;
+        J.add_coupling(rail_seat_point(m, pp.i, r), seat_point(m, pp.i, r), rail_seat_point(m, pp.j, r),
+                       seat_point(m, pp.j, r), c);
+      }
   }
 
   // A pad on the sleeper's modal mass at its seat: rho ~ sqrt(k Σ ψ_seat²) with the steepest tangent.

@@ -5,6 +5,7 @@
 
 #include "../builtin_parts.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace trackdyn::core {
 
@@ -41,6 +42,38 @@ class SupportStacks final : public Element {
       const Eigen::Index nb = type.bed.rows();
       Map<MatrixXd> f(w.force.data() + L.sleeper_v() + run.q_offset, type.size(), run.count);
       f.noalias() -= type.bed_tr * Map<const MatrixXd>(w.bed_force.data() + run.bed_offset, nb, run.count);
+    }
+  }
+
+  // The bed force −B^T F on the sleeper and the node's rate, differentiated on the branch the law takes
+  // (contact::tangent): J_ss −= Σ_b dF/dz_s B_b^T B_b per sleeper, J_sn = −B_b^T dF/dz_n, J_ns = dż_n/dz_s B_b,
+  // J_nn = dż_n/dz_n.
+  void add_tangent(const Model& m, const Scenario&, const State& x, double, const Workspace& w,
+                   Tangent& J) const override {
+    const StateLayout& L = m.layout;
+    int bed_index = 0;
+    Eigen::MatrixXd k_bed;
+    for (int i = 0; i < m.num_sleepers(); ++i) {
+      const SleeperSite& site = m.sleepers[i];
+      const SleeperType& type = m.sleeper_types[site.type];
+      const int q = L.sleeper_q() + site.q_offset, v = L.sleeper_v() + site.q_offset;
+      k_bed.setZero(type.size(), type.size());
+      for (std::size_t b = 0; b < site.bed.size(); ++b, ++bed_index) {
+        const int node = site.node[b];
+        const double z_n = node >= 0 ? x[L.nodes() + node] : 0.0;
+        const contact::SupportTangent t =
+            contact::tangent(site.bed[b], w.bed_z[bed_index], w.bed_zdot[bed_index], z_n);
+        const auto row = type.bed.row(static_cast<Eigen::Index>(b));
+        k_bed.noalias() -= t.force_zs * row.transpose() * row;
+        if (node < 0) continue;
+        const int n = L.nodes() + node;
+        for (int j = 0; j < type.size(); ++j) {
+          J.add(v + j, n, -row[j] * t.force_zn);
+          J.add(n, q + j, t.rate_zs * row[j]);
+        }
+        J.add(n, n, t.rate_zn);
+      }
+      J.add_block(v, q, k_bed);
     }
   }
 

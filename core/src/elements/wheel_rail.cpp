@@ -14,6 +14,7 @@
 #include "../builtin_parts.hpp"
 #include "trackdyn/contact/railpad.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/tangent.hpp"
 #include "trackdyn/vehicle/statics.hpp"
 
 namespace trackdyn::core {
@@ -96,6 +97,82 @@ class WheelRailContacts final : public Element {
         // Work of the prescribed forward motion (energy balance): -F V (u' + eta').
         w.drive_power += kernel_power - force * s.speed * (du + deta);
       }
+    }
+  }
+
+  // Per rail, wheel k's force F_k = F(δ_c,k) with dF/dδ_c = κ_k (series_tangent at the contact's δ and r_eff) and
+  //   dδ_c,k = g_k . dq_veh − w_k . dq_rail + Σ_i r_ik k_s,i dχ_i + Σ_{k' < k} c_kk' dF_k',
+  //   c_kk' = Σ_i r_ik k_eff,i r_ik'
+  // (the earlier wheels' residual loads on the pads, S_j0 in add_forces). So dF = (I − diag(κ) C)^-1 diag(κ) a = T a,
+  // a_k the first three terms, and F_k acts on the rates as o_k: w_k on the rail, −M^-1 g_k on the vehicle, and
+  // −k_eff,i r_ik d_i through the pads (d = rail − seat). J += Σ_kk' o_k T_kk' a_k'^T.
+  void add_tangent(const Model& m, const Scenario& s, const State&, double, const Workspace& w,
+                   Tangent& J) const override {
+    const int nw = m.num_wheelsets();
+    if (nw == 0) return;
+    const StateLayout& L = m.layout;
+    const RailModel& rail = m.rail;
+    const vehicle::VehicleModel& veh = *m.vehicle;
+    struct Term {
+      ModalPoint p;
+      double c;
+    };
+    struct Near {
+      int i;
+      double r, k_eff;
+    };
+    for (int r = 0; r < 2; ++r) {
+      std::vector<std::vector<Term>> in(static_cast<std::size_t>(nw)), out(static_cast<std::size_t>(nw));
+      std::vector<std::vector<Near>> near(static_cast<std::size_t>(nw));
+      Eigen::VectorXd kappa(nw);
+      for (int k = 0; k < nw; ++k) {
+        const double xw = w.wheel_x[k];
+        std::vector<Near>& nk = near[static_cast<std::size_t>(k)];
+        const auto lo = std::lower_bound(m.sleeper_x.begin(), m.sleeper_x.end(), xw - rail.kernel_range);
+        const auto hi = std::upper_bound(m.sleeper_x.begin(), m.sleeper_x.end(), xw + rail.kernel_range);
+        double r_eff = rail.residual_flexibility;
+        for (auto it = lo; it != hi; ++it) {
+          const int i = static_cast<int>(it - m.sleeper_x.begin());
+          double dr = 0.0;
+          const Near n{i, rail.cross_flexibility(m.sleeper_x[i] - xw, &dr),
+                       m.sleepers[i].pad.series_tangent(0.0, rail.residual_flexibility)};
+          r_eff -= n.k_eff * n.r * n.r;
+          nk.push_back(n);
+        }
+        const int j = 2 * k + r;
+        kappa[k] = s.contact(m, k).series_tangent(w.delta[j], r_eff);
+        Eigen::VectorXd g = Eigen::VectorXd::Zero(L.n_vehicle());
+        veh.add_wheel_force(k, r, -1.0, g.data());  // g = dz_wheel/dq
+        const ModalPoint wheel_col{L.vehicle_q(), L.vehicle_v(), g};
+        const ModalPoint wheel_row{L.vehicle_q(), L.vehicle_v(), -g.cwiseQuotient(veh.mass())};
+        const ModalPoint rail_pt{L.rail_q(r), L.rail_v(r), w.wheel_w.col(k)};
+        std::vector<Term>& a = in[static_cast<std::size_t>(k)];
+        std::vector<Term>& o = out[static_cast<std::size_t>(k)];
+        a = {{wheel_col, 1.0}, {rail_pt, -1.0}};
+        o = {{wheel_row, 1.0}, {rail_pt, 1.0}};
+        for (const Near& n : nk) {
+          const ModalPoint rs = rail_seat_point(m, n.i, r), seat = seat_point(m, n.i, r);
+          const double ka = n.r * w.pad_k[2 * n.i + r];
+          a.push_back({rs, ka});
+          a.push_back({seat, -ka});
+          o.push_back({rs, -n.k_eff * n.r});
+          o.push_back({seat, n.k_eff * n.r});
+        }
+      }
+      Eigen::MatrixXd c = Eigen::MatrixXd::Zero(nw, nw);
+      for (int k = 0; k < nw; ++k)
+        for (int kp = 0; kp < k; ++kp)
+          for (const Near& a : near[static_cast<std::size_t>(k)])
+            for (const Near& b : near[static_cast<std::size_t>(kp)])
+              if (a.i == b.i) c(k, kp) += a.r * a.k_eff * b.r;
+      const Eigen::MatrixXd lower = Eigen::MatrixXd::Identity(nw, nw) - kappa.asDiagonal() * c;
+      const Eigen::MatrixXd t = lower.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd(kappa.asDiagonal()));
+      for (int k = 0; k < nw; ++k)
+        for (int kp = 0; kp <= k; ++kp) {
+          if (t(k, kp) == 0.0) continue;
+          for (const Term& o : out[static_cast<std::size_t>(k)])
+            for (const Term& a : in[static_cast<std::size_t>(kp)]) J.add_outer(o.p, a.p, o.c * t(k, kp) * a.c);
+        }
     }
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace trackdyn::core {
 
@@ -84,6 +85,15 @@ class Rails final : public Substructure {
                                       m.rail.coeff.omega2.cwiseProduct(q);
     }
   }
+
+  // d(v')/dq = −diag(ω_n²)
+  void add_tangent(const Model& m, const Scenario&, const State&, Tangent& J) const override {
+    for (int r = 0; r < 2; ++r)
+      for (int n = 0; n < m.rail.size(); ++n)
+        J.add(m.layout.rail_v(r) + n, m.layout.rail_q(r) + n, -m.rail.coeff.omega2[n]);
+  }
+
+  std::vector<int> dense_blocks(const Model& m) const override { return {m.layout.rail_q(0), m.layout.rail_q(1)}; }
 
   double energy(const Model& m, const State& x) const override {
     const StateLayout& L = m.layout;

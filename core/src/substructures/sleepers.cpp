@@ -6,6 +6,7 @@
 
 #include "../builtin_parts.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace trackdyn::core {
 
@@ -50,6 +51,16 @@ class Sleepers final : public Substructure {
       const Map<const MatrixXd> f(w.force.data() + L.sleeper_v() + run.q_offset, n, run.count);
       Map<MatrixXd>(dxdt.data() + L.sleeper_v() + run.q_offset, n, run.count).array() =
           f.array() - v.array().colwise() * type.coeff.c.array() - q.array().colwise() * type.coeff.omega2.array();
+    }
+  }
+
+  // d(v')/dq = −diag(ω_n²) per sleeper
+  void add_tangent(const Model& m, const Scenario&, const State&, Tangent& J) const override {
+    const StateLayout& L = m.layout;
+    for (const SleeperSite& site : m.sleepers) {
+      const SleeperType& t = m.sleeper_types[site.type];
+      for (int n = 0; n < t.size(); ++n)
+        J.add(L.sleeper_v() + site.q_offset + n, L.sleeper_q() + site.q_offset + n, -t.coeff.omega2[n]);
     }
   }
 

@@ -2,6 +2,7 @@
 // wheel–rail contact forces: q' = v, M v' = −K q − D v + weights + wheel forces (VehicleModel::accelerations).
 #include "../builtin_parts.hpp"
 #include "trackdyn/core/rhs.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace trackdyn::core {
 
@@ -22,6 +23,13 @@ class Vehicle final : public Substructure {
     const StateLayout& L = m.layout;
     m.vehicle->accelerations(x.data() + L.vehicle_q(), x.data() + L.vehicle_v(), w.contact_force.data(),
                              dxdt.data() + L.vehicle_v(), s.gravity);
+  }
+
+  // d(q'')/dq = −M^-1 K (the wheel forces are the contact's)
+  void add_tangent(const Model& m, const Scenario&, const State&, Tangent& J) const override {
+    if (m.num_wheelsets() == 0) return;
+    const Eigen::MatrixXd k = m.vehicle->mass().cwiseInverse().asDiagonal() * m.vehicle->stiffness();
+    J.add_block(m.layout.vehicle_v(), m.layout.vehicle_q(), -k);
   }
 
   double energy(const Model& m, const State& x) const override {

@@ -103,6 +103,12 @@ struct WheelRailContact {
   /// δ + r C δ^{3/2} = δ_c (increasing and convex in δ, so Newton from δ_c converges monotonically from above);
   /// linear: F = k δ_c / (1 + k r).
   SeriesContact series(double delta_c, double r) const;
+  /// dF/dδ_c [N/m] of series() at its solution δ (the contact's own compression): k(δ)/(1 + r k(δ)), k = dF/dδ
+  /// (0 when open).
+  double series_tangent(double delta, double r) const {
+    const double k = stiffness(delta);
+    return k / (1.0 + r * k);
+  }
   /// The tangent stiffness [N/m] at a wheel load F [N] > 0: Hertz 1.5 C^{2/3} F^{1/3}, linear k (stability).
   double stiffness_at_load(double load) const {
     return model == ContactModel::kHertz ? 1.5 * std::cbrt(hertz.constant * hertz.constant * load)

@@ -52,6 +52,21 @@ struct SupportResponse {
 /// Precondition: validate() is empty.
 SupportResponse evaluate(const SupportPoint& p, double z_s, double zdot_s, double z_n);
 
+/// The derivatives of evaluate()'s force and node rate by z_s and z_n, on the branch evaluate() takes at the same
+/// arguments, and on the closed one at its boundary (z = g exactly, where evaluate() is open): the derivative into
+/// contact, which is what lets the static Newton start from an unloaded track whose ballast just touches (the
+/// force is continuous there, so either side is a valid generalized derivative). Closed node, C = c_u + c_b,
+///   dż_n/dz_s = k_u/C, dż_n/dz_n = −(k_u + k_b)/C, dF/dz_s = c_b k_u/C, dF/dz_n = (c_u k_b − c_b k_u)/C;
+/// open node: dż_n/dz_s = k_u/c_u = −dż_n/dz_n, F = 0; without a node: dF/dz_s = k_b or k_u k_b/(k_u + k_b) closed,
+/// 0 open.
+struct SupportTangent {
+  double force_zs = 0.0;  ///< dF/dz_s [N/m]
+  double force_zn = 0.0;  ///< dF/dz_n [N/m]
+  double rate_zs = 0.0;   ///< dż_n/dz_s [1/s]
+  double rate_zn = 0.0;   ///< dż_n/dz_n [1/s]
+};
+SupportTangent tangent(const SupportPoint& p, double z_s, double zdot_s, double z_n);
+
 /// The static force [N] (velocities zero, node in equilibrium): k_eq (z_s − g) for z_s > g (or
 /// always when bilateral()), else 0, with k_eq = k_b, or k_u k_b/(k_u + k_b) with USP. `tangent`
 /// (may be null) receives dF/dz_s [N/m]; at z_s == g exactly the open branch (0) is used.

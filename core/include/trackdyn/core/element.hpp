@@ -4,13 +4,15 @@
 //   add_forces              the right-hand side: its forces into the substructures' modal force accumulators
 //                           (Workspace::force) and the rates of its own internal states; project_forces, after
 //                           every element's add_forces, for point forces another element may still change;
+//   add_tangent             the static Newton (and Jacobian products): d(rates)/d(displacements, first-order
+//                           states) of its forces at x, from the same laws as add_forces (tangent.hpp);
 //   stiffest_rate           the stability estimate: the largest rate its stiffest admissible tangent can give;
 //   add_dynamic_stiffness   the receptance: its linearised complex stiffness in the track's modal coordinates;
 //   stored_energy,
 //   dissipated_power        the energy balance;
 //   validate                its own parameters (called by build_model, so by `run` and `check`);
 //   residual_scales         for internal states only: what turns their rates into forces (static solver).
-// The static solver needs nothing of its own: it solves the right-hand side's equilibrium (static_solver.hpp).
+// The static solver solves the right-hand side's equilibrium (static_solver.hpp) with the assembled tangents.
 // The model's elements are evaluated in order (Model::elements): the wheel–rail contact reads and updates the
 // pads' spring parts (the residual cross terms), so it follows the pads. An element takes the Model and the
 // Scenario as arguments and holds no pointer into them, so a Model stays copyable.
@@ -30,6 +32,7 @@ namespace trackdyn::core {
 struct Model;
 struct Scenario;
 struct Workspace;
+class Tangent;
 using State = Eigen::VectorXd;
 
 /// A point of a mass-normalised modal substructure (a rail, a sleeper): its displacement is phi . q and a force F
@@ -115,6 +118,11 @@ class Element {
   /// onto the modal forces (the pads, which the wheels' residual cross terms load), in one product per body.
   /// Nothing for an element that projected its forces in add_forces.
   virtual void project_forces(const Model& /*m*/, Workspace& /*ws*/) const {}
+  /// Adds d(rates)/d(unknowns) of its forces and of its internal states' rates at x, t to J (tangent.hpp); ws
+  /// holds the right-hand side's buffers at x (it was called at x). Velocities enter only through the branch a
+  /// law takes (a contact's opening); the unknowns are displacements and first-order states.
+  virtual void add_tangent(const Model& m, const Scenario& s, const State& x, double t, const Workspace& ws,
+                           Tangent& J) const = 0;
   /// Its stiffest admissible tangent as a rate [1/s] (gaps closed, Hertz at the largest expected load, the
   /// steepest segment of a curve), measured against the modal masses at its points.
   virtual StiffestRate stiffest_rate(const Model& m, const Scenario& s) const = 0;

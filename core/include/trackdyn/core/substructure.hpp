@@ -5,6 +5,7 @@
 //                     elements need (Workspace), and its modal forces set to its weight;
 //   dynamics          the second half: its equations of motion from the forces the elements gathered;
 //   energy, power     its kinetic and strain energy and its own (modal, suspension) damping;
+//   add_tangent       for the static solver: d(its own rates)/d(its displacements) (tangent.hpp);
 //   residual_scales   for the static solver: what turns a residual of its equations into a force;
 //   weight            for the static solver's tolerance;
 //   highest_rate      for the stability estimate: its highest natural frequency;
@@ -32,6 +33,12 @@ class Substructure {
   virtual double energy(const Model& m, const State& x) const = 0;
   /// Power of its own damping [W].
   virtual double dissipated_power(const Model& m, const State& x) const = 0;
+  /// Adds the derivative of its own rates (−ω² of its modes, −M^-1 K of the vehicle) by its displacements at x to J;
+  /// the elements add theirs.
+  virtual void add_tangent(const Model& m, const Scenario& s, const State& x, Tangent& J) const = 0;
+  /// The state offsets of its displacement blocks whose tangent is dense: every point on it spans all its modes
+  /// (the rails). The static solve eliminates everything else onto them (tangent.hpp).
+  virtual std::vector<int> dense_blocks(const Model& /*m*/) const { return {}; }
   /// Writes, for each entry of its displacement blocks, the factor that turns the residual of its equation into a
   /// force [N] (sqrt of the modal mass; the mass of a physical coordinate).
   virtual void residual_scales(const Model& m, Eigen::VectorXd& scale) const = 0;
