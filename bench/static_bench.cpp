@@ -15,6 +15,7 @@
 #include "trackdyn/core/model_builder.hpp"
 #include "trackdyn/core/rhs.hpp"
 #include "trackdyn/core/static_solver.hpp"
+#include "trackdyn/core/tangent.hpp"
 
 namespace {
 namespace core = trackdyn::core;
@@ -69,7 +70,27 @@ int main(int argc, char** argv) {
     fast = solve(built, {});
     t_static = std::min(t_static, fast.seconds);
   }
-  std::printf("%s: %d unknowns, %d iterations, residual %.3g N of weight %.6g N\n", path.c_str(),
+  {  // one Newton iteration's parts at the static state: right-hand side, tangent assembly, structured solve
+    core::Workspace ws(built.model);
+    const core::Rhs rhs(built.model, built.scenario, ws);
+    core::State d(fast.x.size());
+    core::Tangent J(built.model);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(J.size()), dq;
+    double t_rhs = 1e30, t_asm = 1e30, t_solve = 1e30;
+    for (int k = 0; k < repeat; ++k) {
+      auto t0 = Clock::now();
+      rhs(fast.x, d, 0.0);
+      t_rhs = std::min(t_rhs, seconds_since(t0));
+      t0 = Clock::now();
+      core::assemble_tangent(built.model, built.scenario, ws, fast.x, 0.0, J);
+      t_asm = std::min(t_asm, seconds_since(t0));
+      t0 = Clock::now();
+      J.solve(b, dq);
+      t_solve = std::min(t_solve, seconds_since(t0));
+    }
+    std::printf("one iteration: rhs %.5f s  assemble %.5f s  solve %.5f s\n", t_rhs, t_asm, t_solve);
+  }
+  std::printf("%s: %d states, %d Newton iterations, residual %.3g N of weight %.6g N\n", path.c_str(),
               built.model.layout.size(), fast.result.iterations, fast.result.residual, fast.result.weight);
   std::printf("read %.4f s  build %.4f s  statics %.4f s  total %.4f s  (min of %d)\n", t_read, t_build, t_static,
               t_read + t_build + t_static, repeat);

@@ -156,6 +156,7 @@ StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& w
   // stiffness at the mean static wheel load, k = C_H^(2/3) F^(1/3) (at delta = (F / C_H)^(2/3) both give F), and
   // the Hertz solve starts from there. The linear laws replace the Hertz ones in a copy of the scenario.
   const int nw = m.num_wheelsets();
+  int cold_iterations = 0;
   bool any_hertz = false;
   for (int k = 0; k < nw; ++k) any_hertz = any_hertz || scenario.contact(m, k).model == contact::ContactModel::kHertz;
   if (any_hertz && nw > 0) {
@@ -171,14 +172,16 @@ StaticResult solve_static(const Model& m, const Scenario& scenario, Workspace& w
       for (int k = 0; k < nw; ++k) linear.contact_override.push_back(scenario.contact(m, k).secant_at_load(f));
       State trial = x;  // (ws is only a buffer: the Hertz solve below overwrites it)
       try {
-        newton_static(m, linear, ws, trial, t, options, J);
+        cold_iterations = newton_static(m, linear, ws, trial, t, options, J).iterations;
         x = trial;
       } catch (const NumericalError&) {
         // keep x: the Hertz solve below starts cold and reports its own failure
       }
     }
   }
-  return newton_static(m, scenario, ws, x, t, options, J);
+  StaticResult result = newton_static(m, scenario, ws, x, t, options, J);
+  result.iterations += cold_iterations;
+  return result;
 }
 
 }  // namespace trackdyn::core

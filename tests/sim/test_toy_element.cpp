@@ -128,8 +128,32 @@ TEST_CASE("A toy element in one file: static solve, RHS, receptance and energy a
   // state without the springs.
   core::Workspace ws_t(p.toy), ws_e(p.equivalent);
   core::State xt = core::State::Zero(p.toy.layout.size()), xe = xt;
-  core::solve_static(p.toy, p.scenario, ws_t, xt, 0.0);
-  core::solve_static(p.equivalent, p.scenario, ws_e, xe, 0.0);
+  const core::StaticResult rt = core::solve_static(p.toy, p.scenario, ws_t, xt, 0.0);
+  const core::StaticResult re = core::solve_static(p.equivalent, p.scenario, ws_e, xe, 0.0);
+  // The Newton sees the springs' tangent: on this linear track it takes the equivalent track's iterations (without
+  // the springs' tangent it converges linearly: 13 iterations against 2).
+  CHECK(rt.iterations == re.iterations);
+  {  // and the assembled tangent is the derivative of the toy model's rates (central difference, one direction)
+    core::State d(xt.size()), dp(xt.size()), dm(xt.size());
+    core::Rhs rhs(p.toy, p.scenario, ws_t);
+    rhs(xt, d, 0.0);
+    core::Tangent J(p.toy);
+    core::assemble_tangent(p.toy, p.scenario, ws_t, xt, 0.0, J);
+    Eigen::VectorXd v(J.size());
+    core::State xp = xt, xm = xt;
+    for (int j = 0; j < J.size(); ++j) {
+      v[j] = 1e-6 * (1e-3 + std::abs(xt[J.state_index(j)])) * std::sin(0.9 * j + 0.2);
+      xp[J.state_index(j)] += v[j];
+      xm[J.state_index(j)] -= v[j];
+    }
+    rhs(xp, dp, 0.0);
+    rhs(xm, dm, 0.0);
+    const Eigen::VectorXd jv = J.multiply(v);
+    double err = 0.0;
+    for (int j = 0; j < J.size(); ++j)
+      err = std::max(err, std::abs(jv[j] - (dp[J.rate_index(j)] - dm[J.rate_index(j)]) / 2.0));
+    CHECK(err <= 1e-6 * jv.cwiseAbs().maxCoeff());  // linear: round-off only (test_tangents.cpp for the bound)
+  }
   const double scale = xe.cwiseAbs().maxCoeff();
   // Both Newton solves stop at 1e-9 of the weight; the states then agree to about that relative size.
   CHECK((xt - xe).cwiseAbs().maxCoeff() <= 1e-7 * scale);
