@@ -369,10 +369,7 @@ SizeEstimate estimate_size(const Case& c) {
   // ModeTable: max(4, L k / 0.25) intervals, 4 values per mode and node.
   const double k = std::max(rail.max_wavenumber, 1.0 / length);
   e.mode_table_bytes = (std::max(4.0, std::ceil(length * k / 0.25)) + 1.0) * e.rail_modes * 4.0 * kDouble;
-  // The static tangent (tangent.hpp): the rail modes dense (J_DD and its Schur complement), the point basis U
-  // (a rail seat or wheel per column), and the sparse unknowns' solves against it, X = J_SS^-1 C_SU (two copies).
-  const double n_dense = 2.0 * e.rail_modes, n_sparse = e.static_unknowns - n_dense, points = 2.0 * (ns + nw);
-  e.jacobian_bytes = (2.0 * n_dense * n_dense + (n_dense + 2.0 * n_sparse + points) * (points + 1.0)) * kDouble;
+  e.jacobian_bytes = 2.0 * e.static_unknowns * e.static_unknowns * kDouble;
   // Rail shapes at the seats (model, and twice in receptance), at the wheels (value and slope) and the probes;
   // sleeper shapes; about 40 state-sized vectors (workspace, integrator stages, static solver, scaled copies);
   // each bed point's support data (~80 bytes with its node index).

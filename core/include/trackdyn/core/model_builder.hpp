@@ -18,11 +18,11 @@ struct SizeEstimate {
   double bed_points = 0;       ///< of all sleepers together
   double nodes = 0;            ///< support-node states (bed points over under-sleeper pads)
   double state = 0;            ///< values in the state vector
-  double static_unknowns = 0;  ///< n of the static solver's Jacobian
+  double static_unknowns = 0;  ///< n of the static solver's dense n x n Jacobian
   double steps = 0;            ///< rk4 steps (dynamic; the initial step for adaptive ones) or load positions
   double samples = 0;          ///< output samples
   double mode_table_bytes = 0; ///< the rail's tabulated modes (first grid; a refinement doubles it)
-  double jacobian_bytes = 0;   ///< static solver: its tangent and the Schur solve's dense parts
+  double jacobian_bytes = 0;   ///< static solver: Jacobian and its LU factors
   double model_bytes = 0;      ///< mode shapes at seats, wheels and bed points, state, workspace, integrator
   double buffer_bytes = 0;     ///< series kept in memory for the summary (contact forces of every sample)
   double output_bytes = 0;     ///< the run's HDF5 file, uncompressed
