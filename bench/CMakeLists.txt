@@ -16,3 +16,6 @@ target_link_libraries(stable_step PRIVATE trackdyn_core trackdyn_warnings)
 # Time to the first step of a case, by stage (read, build and its stages, statics, output open; see its file).
 add_executable(first_step first_step.cpp)
 target_link_libraries(first_step PRIVATE trackdyn_core trackdyn_warnings)
+# Time to the first step: read, build and statics of a case (no Google Benchmark; see its file comment).
+add_executable(static_bench static_bench.cpp)
+target_link_libraries(static_bench PRIVATE trackdyn_core trackdyn_warnings)
