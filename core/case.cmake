@@ -1,4 +1,4 @@
-# trackdyn_case: the TOML case reader (SPEC.md §4). Included by core/CMakeLists.txt.
+# trackdyn_case: the TOML case reader (docs/case-format.md). Included by core/CMakeLists.txt.
 add_library(trackdyn_case
   src/case.cpp
   src/case_override.cpp

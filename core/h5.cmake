@@ -1,4 +1,4 @@
-# trackdyn_h5: the HDF5 writer and reader helpers (SPEC.md §6). Included from core/CMakeLists.txt.
+# trackdyn_h5: the HDF5 writer and reader helpers (docs/outputs.md). Included from core/CMakeLists.txt.
 add_library(trackdyn_h5
   src/h5_writer.cpp
 )

@@ -1,4 +1,4 @@
-# trackdyn_sweep: the sweep engine (SPEC.md §5 `trackdyn sweep`): the cases of [sweep], their child processes and
+# trackdyn_sweep: the sweep engine (docs/cli.md `trackdyn sweep`): the cases of [sweep], their child processes and
 # the summary table. Included by core/CMakeLists.txt. POSIX (fork/exec); MPI stays in the program (app/).
 add_library(trackdyn_sweep
   src/sweep.cpp

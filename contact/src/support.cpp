@@ -22,7 +22,7 @@ std::vector<std::string> SupportPoint::validate() const {
     finite_at_least(k_usp, 0.0, true, "usp stiffness", "N/m");
     finite_at_least(c_usp, 0.0, false, "usp damping", "N s/m");
     // Open, the node follows ż_n = ż_s + (k_u/c_u)(z_s − z_n): with c_u = 0 and c_b > 0 the node
-    // equation is singular on opening (SPEC §3).
+    // equation is singular on opening (docs/model.md §3).
     if (usp_damping_missing(c_usp, c_ballast))
       problems.push_back("usp damping: expected > 0 N s/m with ballast damping " +
                          number(c_ballast) + " N s/m, got 0");

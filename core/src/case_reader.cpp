@@ -93,7 +93,7 @@ std::string value_text(const toml::node& n) {
 }
 
 // ---------------------------------------------------------------------------------------------------------------
-// Loading: files, includes (SPEC §4), train vehicle includes.
+// Loading: files, includes (docs/case-format.md), train vehicle includes.
 
 // A folder opens as an empty stream on Linux, so it is refused here rather than read as an empty case.
 std::string read_text(const std::string& path, bool& ok) {
@@ -536,7 +536,7 @@ void Tab::finish(const std::string& hint) {
 }
 
 // ---------------------------------------------------------------------------------------------------------------
-// The tables of SPEC §4.
+// The tables of docs/case-format.md.
 
 using namespace units;
 
@@ -686,7 +686,7 @@ RailSettings read_rail(Tab t) {
   return r;
 }
 
-// `def` holds the values in force (SPEC defaults, or the case's [sleeper] for a section's
+// `def` holds the values in force (the documented defaults, docs/case-format.md, or the case's [sleeper] for a section's
 // override).
 SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rigid) {
   SleeperSettings s = def;
@@ -721,7 +721,7 @@ SleeperSettings read_sleeper(Tab t, const SleeperSettings& def, bool inherit_rig
                                 std::to_string(*bed));
   if (bed) s.bed_points = static_cast<int>(std::clamp<long long>(*bed, 1, kMaxBedPoints));
   s.support = t.choice("support", {SupportKind::uniform, SupportKind::rail_seats}, def.support);
-  // Rigid sleeper (SPEC §3: bounce and roll): by default the uniform bar, m = ρAL, J = mL²/12.
+  // Rigid sleeper (docs/model.md §3: bounce and roll): by default the uniform bar, m = ρAL, J = mL²/12.
   const double bar_mass = s.density * s.area * s.length;
   const std::optional<double> mass = t.quantity_opt("mass", kMass);
   const std::optional<double> roll = t.quantity_opt("roll_inertia", kInertia);
@@ -840,7 +840,7 @@ struct CaseReader {
       // The open node's equation divides by c_u (the law's own rule, contact/support.hpp).
       if (contact::usp_damping_missing(u.damping, s.ballast.damping))
         usp.problem(usp.has("damping") ? "damping" : "stiffness",
-                    "a USP on damped ballast needs damping > 0 N s/m (SPEC 3, the interface node's "
+                    "a USP on damped ballast needs damping > 0 N s/m (docs/model.md §3, the interface node's "
                     "equation)");
       usp.finish();
       s.usp = u;
@@ -854,7 +854,7 @@ struct CaseReader {
     t.finish();
   }
 
-  // Sleepers of a void: one number, a list, or "a..b" (1-based, SPEC §4).
+  // Sleepers of a void: one number, a list, or "a..b" (1-based, docs/case-format.md).
   std::vector<int> read_sleeper_set(Tab& t, const std::string& key, int ns) {
     t.note(key, "sleeper numbers (1-based): an integer, a list, or \"a..b\"", "", "", true);
     std::vector<int> out;
@@ -1307,7 +1307,7 @@ struct CaseReader {
            std::make_tuple(b.source().begin.line, b.source().begin.column);
   }
 
-  // [sweep]: toml++ iterates tables in sorted key order; SPEC §4 wants file order, from the nodes'
+  // [sweep]: toml++ iterates tables in sorted key order; the cases run in file order (docs/case-format.md), from the nodes'
   // positions.
   void read_sweep(Tab& root) {
     root.note("sweep.\"KEY\"", "a non-empty list of values for the case key KEY (a grid axis)");
@@ -1487,7 +1487,7 @@ Case read_impl(const Input& in, const std::vector<std::string>& overrides, bool 
   os << toml::toml_formatter(out);
   reader.c.resolved_source = os.str() + "\n";
   if (check_sweep) {
-    // Every sweep value and variant must give a valid case on its own (SPEC §4: "sweep keys" are
+    // Every sweep value and variant must give a valid case on its own (docs/case-format.md: "sweep keys" are
     // checked).
     auto check = [&](std::vector<std::string> extra, const std::string& what) {
       std::vector<std::string> all = overrides;

@@ -78,7 +78,7 @@ ModalCoefficients modal_coefficients(const Eigen::VectorXd& omega, const Damping
   c.omega2 = omega.cwiseProduct(omega);
   c.c.resize(omega.size());
   for (Eigen::Index n = 0; n < omega.size(); ++n) {
-    // SPEC §3: constant ratio, or stiffness-proportional zeta_n = xi omega_n / omega_pp; rigid modes undamped.
+    // docs/model.md §3: constant ratio, or stiffness-proportional zeta_n = xi omega_n / omega_pp; rigid modes undamped.
     const double zeta = d.proportional == DampingKind::pinned_pinned ? d.ratio * omega[n] / omega_pp : d.ratio;
     c.c[n] = 2.0 * zeta * omega[n];
   }
@@ -489,7 +489,7 @@ void check_sizes(const Case& c, ModelInfo& info, Problems& problem) {
   check_memory(c, e);
 }
 
-/// The rail section (the profile, then explicit values, SPEC §4 [rail]), length and sleeper positions, in info.
+/// The rail section (the profile, then explicit values, docs/case-format.md [rail]), length and sleeper positions, in info.
 /// Returns the pinned-pinned frequency at the damping's reference spacing [rad/s].
 double resolve_rail(const Case& c, ModelInfo& info) {
   const modes::RailProfile& prof = modes::rail_profile(c.rail.profile);
@@ -735,7 +735,7 @@ void build_contact(const Case& c, const ModelInfo& info, const std::vector<Wheel
   }
 }
 
-/// The run: gravity and speed (0 in a static analysis) and the start in the scenario; the start and end (SPEC
+/// The run: gravity and speed (0 in a static analysis) and the start in the scenario; the start and end (docs/model.md
 /// §2: every wheelset at least end_clearance from both rail ends) and the summary window in info.
 void plan_run(const Case& c, const Model& m, ModelInfo& info, Scenario& scenario, Problems& problem) {
   scenario.gravity = c.simulation.gravity;
@@ -882,7 +882,7 @@ void touching_void_gaps(const Voids& voids, const Scenario& scenario, const Mode
   }
 }
 
-/// The voids' gaps (SPEC §2, gap_reference): the ballast surface of voids given in the self-weight state, and
+/// The voids' gaps (docs/model.md §2, gap_reference): the ballast surface of voids given in the self-weight state, and
 /// every void's mean clearance in the weightless and the self-weight state (info). Without gravity the
 /// self-weight state is the weightless one.
 void solve_voids(const Voids& voids, const Scenario& scenario, Model& m, ModelInfo& info) {

@@ -42,7 +42,7 @@ std::string file_bytes(const std::string& path) {
   return in.bad() ? "\xfe(unreadable)" : text;
 }
 
-/// Everything stored per sample (SPEC §6): the run's own series (time, probes) and every substructure's and
+/// Everything stored per sample (docs/outputs.md): the run's own series (time, probes) and every substructure's and
 /// element's datasets (their open_output, part_output.hpp).
 class Recorder {
  public:
@@ -93,7 +93,7 @@ class Recorder {
 };
 
 /// Extremes over every accepted step, and every sample between step ends, while the wheelset is inside the window
-/// (SPEC §3 "Summary metrics").
+/// (docs/model.md §3 "Summary metrics").
 class SummaryTracker {
  public:
   SummaryTracker(const Model& m, double w0, double w1) : m_(m), w0_(w0), w1_(w1) {
@@ -216,7 +216,7 @@ void check_finite(const Model& m, const Scenario& s, const State& x, double t) {
 constexpr double kVelocityScaleOmega = 2.0 * M_PI * 100.0;
 
 /// Per-block scales s of the state: the adaptive integrators advance y = x / s, so that abs_tolerance and
-/// rel_tolerance are fractions of each block's typical magnitude (SPEC §3). A displacement block's scale is its
+/// rel_tolerance are fractions of each block's typical magnitude (docs/model.md §3). A displacement block's scale is its
 /// largest magnitude in the static state (the largest of all blocks when that is 0, e.g. with gravity off; 1
 /// when every block is 0); a velocity block's is its displacement block's times kVelocityScaleOmega.
 Eigen::VectorXd block_scales(const StateLayout& layout, const State& x_static) {
@@ -559,7 +559,7 @@ void filtered_extremes(const Run& run, const ForceSeries& series, RunSummary& s)
   }
 }
 
-/// Dynamic analysis: from t = 0 until wheelset 1 reaches the end, sampled at t_k = k / rate (SPEC §3).
+/// Dynamic analysis: from t = 0 until wheelset 1 reaches the end, sampled at t_k = k / rate (docs/model.md §3).
 void run_dynamic(Run& run, Recorder& rec, SummaryTracker& tracker) {
   const Case& c = run.c;
   const int nw = run.m.num_wheelsets();
@@ -567,7 +567,7 @@ void run_dynamic(Run& run, Recorder& rec, SummaryTracker& tracker) {
   const double rate = c.simulation.output_rate;
   const long nsamples = static_cast<long>(std::floor(duration * rate + 1e-9));
   ForceSeries series;
-  // One sample: t_k = k / rate from the integer k (SPEC §3); ws holds the forces at (xs, t), ds = dx/dt there.
+  // One sample: t_k = k / rate from the integer k (docs/model.md §3); ws holds the forces at (xs, t), ds = dx/dt there.
   auto sample = [&](long k, double t, const State& xs, const State& ds, const Workspace& ws) {
     check_finite(run.m, run.scenario, xs, t);
     rec.record(t, xs, ds, ws);

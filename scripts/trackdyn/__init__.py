@@ -1,4 +1,4 @@
-"""trackdyn post-processing: read run files and sweep summaries written by the trackdyn solver (SPEC.md §6).
+"""trackdyn post-processing: read run files and sweep summaries written by the trackdyn solver (docs/outputs.md).
 
     import trackdyn
     with trackdyn.open("out.h5") as r:

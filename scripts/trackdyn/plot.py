@@ -87,7 +87,7 @@ def _reduce(values, how):
         return np.nanmax(flat, axis=1) if how == "max" else np.nanmin(flat, axis=1)
 
 
-# Track engineers quote stiffness in kN/mm and damping in kNs/m (SPEC.md section 4): group labels use those.
+# Track engineers quote stiffness in kN/mm and damping in kNs/m (docs/case-format.md): group labels use those.
 _DISPLAY_UNITS = {"N/m": (1e-6, "kN/mm"), "Ns/m": (1e-3, "kNs/m"), "N": (1e-3, "kN"), "m": (1e3, "mm")}
 
 

@@ -1,4 +1,4 @@
-"""Reading one trackdyn run file (SPEC.md section 6).
+"""Reading one trackdyn run file (docs/outputs.md).
 
 Layout read here (the stable minimum of the spec): ``/time`` (nt, s; absent for a static analysis),
 ``/vehicle/position`` (nt, m: x of the first wheelset), ``/contact/force`` (nt x nw x 2, N; wheelset 0 = leading,

@@ -21,7 +21,7 @@ constexpr double kRel = 1e-15;
 bool near(double a, double b) { return trackdyn::test::close(a, b, kRel); }
 }  // namespace
 
-TEST_CASE("case: every default of SPEC §4", "[unit][case]") {
+TEST_CASE("case: every default of docs/case-format.md", "[unit][case]") {
   const Case c = read_case_string(kMinimalCase, "minimal.toml");
   const SimulationSettings& s = c.simulation;
   CHECK(s.analysis == Analysis::dynamic);
@@ -83,7 +83,7 @@ TEST_CASE("case: every default of SPEC §4", "[unit][case]") {
   CHECK(c.sweep.grid.empty());
 }
 
-TEST_CASE("case: sleeper positions and rail length follow SPEC §2", "[unit][case]") {
+TEST_CASE("case: sleeper positions and rail length follow docs/model.md §2", "[unit][case]") {
   TrackSettings t;
   t.overhang = 0.25;
   Section a, b;

@@ -35,7 +35,7 @@ void quadrature_ke(double m, double& k, double& e) {
 }  // namespace
 
 TEST_CASE("Hertz constant meets the project's acceptance number", "[unit][verification]") {
-  // SPEC §3: 9.41e10 N/m^1.5 for R_w = 0.46 m on R_r = 0.30 m, E = 210 GPa, ν = 0.3, given to three
+  // docs/model.md §3: 9.41e10 N/m^1.5 for R_w = 0.46 m on R_r = 0.30 m, E = 210 GPa, ν = 0.3, given to three
   // significant digits: half a unit of the last digit.
   constexpr double kAcceptanceTol = 0.005e10;
   const double c = hertz_constant(kSteel, kNu, 0.46, kInf, 0.30);

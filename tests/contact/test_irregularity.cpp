@@ -21,7 +21,7 @@ double central(const std::function<double(double)>& f, double x, double h) {
 }  // namespace
 
 TEST_CASE("Cosine dip: peak depth, zero outside, slope", "[unit]") {
-  const CosineDip dip{20.0, 0.3, 1e-3};  // SPEC example: x = 20 m, length 0.3 m, depth 1 mm
+  const CosineDip dip{20.0, 0.3, 1e-3};  // typical values: x = 20 m, length 0.3 m, depth 1 mm
   CHECK_THAT(dip.value(20.15), WithinRel(1e-3, 1e-15));                  // middle: full depth
   // Quarter point: half depth. x = 20.075 carries ~4e-15 m of rounding, times the slope d π/L,
   // ~1e-14 of the depth: 1e-12.

@@ -10,7 +10,7 @@ using namespace trackdyn::contact;
 using trackdyn::test::WithinRel;
 
 TEST_CASE("Railpad: linear Kelvin-Voigt law, bilateral", "[unit]") {
-  const Railpad pad{120e6, 15e3};  // 120 kN/mm, 15 kNs/m (SPEC example)
+  const Railpad pad{120e6, 15e3};  // 120 kN/mm, 15 kNs/m (typical values)
   // F = k χ + c χ̇ by hand: 120e6 × 1e-4 + 15e3 × 0.02 = 12000 + 300.
   CHECK_THAT(pad.force(1e-4, 0.02), WithinRel(12300.0, 1e-15));
   CHECK_THAT(pad.force(-1e-4, 0.0), WithinRel(-12000.0, 1e-15));  // the clips hold the rail

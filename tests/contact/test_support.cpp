@@ -10,7 +10,7 @@ using trackdyn::test::WithinRel;
 
 namespace {
 
-// Per-sleeper values of the SPEC's bridge section (ballast 900 kN/mm, USP 100 kN/mm).
+// Per-sleeper values of a bridge section with USP (ballast 900 kN/mm, USP 100 kN/mm).
 SupportPoint usp_point() {
   SupportPoint p;
   p.has_usp = true;

@@ -22,7 +22,7 @@ double central(const std::function<double(double)>& f, double x, double h) {
 }  // namespace
 
 TEST_CASE("Rounded wheel flat: haversine over the arc length", "[unit]") {
-  const WheelFlat flat{0.05, 0.4e-3, true, kR};  // SPEC example: 50 mm, 0.4 mm
+  const WheelFlat flat{0.05, 0.4e-3, true, kR};  // typical values: 50 mm, 0.4 mm
   const double span = 0.05 / kR;  // Θ = l/R [rad]
   CHECK_THAT(flat.value(0.5 * span), WithinRel(0.4e-3, 1e-14));   // peak at s = l/2
   CHECK_THAT(flat.value(0.25 * span), WithinRel(0.2e-3, 1e-12));  // quarter: d/2

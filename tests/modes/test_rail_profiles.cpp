@@ -14,7 +14,7 @@ TEST_CASE("rail profiles: lookup, aliases, case-insensitivity", "[unit]") {
   CHECK(&rail_profile("uic 60") == &rail_profile("60e1"));
   CHECK(&rail_profile("S49") == &rail_profile("49E1"));
   CHECK(&rail_profile("136-RE") == &rail_profile("136RE"));
-  CHECK(rail_profile("60E1").head_radius == 0.30);  // SPEC.md: 60E1 0.30 m
+  CHECK(rail_profile("60E1").head_radius == 0.30);  // docs/model.md §3 "Wheel–rail contact": 60E1 0.30 m
   for (const char* n : {"60E1", "54E1", "49E1", "R65", "136RE", "115RE", "U33"}) {
     const auto& p = rail_profile(n);
     CHECK(p.name == n);

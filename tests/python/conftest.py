@@ -1,4 +1,4 @@
-"""Fixtures: small run files and sweep tables written with h5py in the layout of SPEC.md section 6.
+"""Fixtures: small run files and sweep tables written with h5py in the layout of docs/outputs.md.
 
 The values are closed-form functions of the indices, so the tests compare what the reader returns against the
 formula, not against the reader.

@@ -1,4 +1,4 @@
-"""The run-file reader against files written with h5py in the SPEC layout (conftest.py)."""
+"""The run-file reader against files written with h5py in the layout of docs/outputs.md (conftest.py)."""
 
 import warnings
 

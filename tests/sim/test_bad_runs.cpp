@@ -1,7 +1,7 @@
 // Runs that fail, each at its own stage (reader, model builder, rk4 stability check, static solver, a run
 // that turns non-finite): every tests/sim/bad_runs/NAME.toml must fail in run_case with a message containing
 // each line of NAME.expect, and no output file may be left marked complete (either none, or the root
-// attribute status = "partial", SPEC §6). A control run of the same track that succeeds proves the harness
+// attribute status = "partial", docs/outputs.md). A control run of the same track that succeeds proves the harness
 // can tell the two apart.
 #include <unistd.h>
 

@@ -28,7 +28,7 @@ double threshold_speed() {
 
 /// A stiff, well-damped track (its deflection, ~0.1 mm, is small against the 3 mm dip; the damping keeps the
 /// response to the dip's step in curvature near the quasi-static one).
-/// flat = true: the same shape as a rounded wheel flat of depth d and length L (wheel.defect, SPEC §4) instead of
+/// flat = true: the same shape as a rounded wheel flat of depth d and length L (wheel.defect, docs/case-format.md) instead of
 /// the rail dip. A rounded flat is eta = d (1 - cos(2 pi s / L)) / 2 over the arc s in [0, L] (contact/
 /// wheel_defect.hpp), so rolling maps it onto x exactly like the dip; the wheel radius is 1 m so that the flat
 /// (2 m) comes round once per 2 pi m and reaches the contact only once in the run (x in [6, 8] m: angle 3 rad

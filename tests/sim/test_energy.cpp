@@ -113,7 +113,7 @@ Balance run_balance(const Model& m, const Scenario& scenario, const State& x0, d
   b.e1 = trackdyn::core::mechanical_energy(m, scenario, ws, x);
   b.w_damp = y[nx];
   b.w_drive = y[nx + 1];
-  // Work of the constant dead loads (applied with gravity off, SPEC §2): f_load . (q(T) - q(0)).
+  // Work of the constant dead loads (applied with gravity off, docs/model.md §2): f_load . (q(T) - q(0)).
   // core::mechanical_energy holds springs and masses only, so the balance adds it here.
   const auto dq = x.segment(m.layout.vehicle_q(), m.layout.n_vehicle()) -
                   x0.segment(m.layout.vehicle_q(), m.layout.n_vehicle());

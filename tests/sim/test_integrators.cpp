@@ -1,4 +1,4 @@
-// rk4, dopri5 and rkf78 against each other (SPEC §3 "Integration"): three schemes of different order and step
+// rk4, dopri5 and rkf78 against each other (docs/model.md §3 "Integration"): three schemes of different order and step
 // control, sharing only the right-hand side, must give the same sampled response on a case without loss of
 // contact. Each is converged far below the 1e-6 asked (rk4 at 2.5 us: its local error ~ (h omega)^5 with
 // h omega_max ~ 0.24 at 1.5 kHz rail modes; the adaptive ones at tolerances 1e-11 on the scaled state), so a

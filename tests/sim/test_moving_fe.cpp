@@ -138,7 +138,7 @@ History run_modal(const std::string& text, double speed, bool hanging) {
 History run_fe(FeTrackParameters p, double speed, double gap) {
   History h;
   if (gap > 0) {
-    // The void's clearance is given under the track's own weight (SPEC §2): the ballast surface lies `gap`
+    // The void's clearance is given under the track's own weight (docs/model.md §2): the ballast surface lies `gap`
     // below the sag of the unsupported sleeper.
     FeTrack self(p);
     self.solve_static(0.0, false, kHanging - 1);

@@ -47,7 +47,7 @@ constexpr double kElementRel = 1e-12;
 constexpr double kLinearisationRel = 1e-6;
 
 /// The uniform test track: rigid sleepers on rail-seat supports, so that in-phase excitation of both rails is
-/// exactly one rail on pads, half-sleeper masses and half the ballast (SPEC §3 "Sleepers").
+/// exactly one rail on pads, half-sleeper masses and half the ballast (docs/model.md §3 "Sleepers").
 struct Track {
   int sleepers = 51;
   double spacing = 0.6;        ///< [m]

@@ -1,4 +1,4 @@
-// `analysis = "static"` (equilibrium at each load position, SPEC §4 [simulation]) against the dynamic solver
+// `analysis = "static"` (equilibrium at each load position, docs/case-format.md [simulation]) against the dynamic solver
 // run so slowly that it is quasi-static: a wheelset with a dead load rolls two bays at 1 km/h (rk4 from the
 // static state at the start) and passes the static analysis' positions; its contact force and rail deflection
 // under the wheel there must be the static ones.

@@ -14,7 +14,7 @@ using trackdyn::test::FeRail;
 using trackdyn::test::RailSection;
 using trackdyn::test::series;
 
-/// SPEC/issue target for the statics of the default settings (3 kHz and the static correction).
+/// issue target for the statics of the default settings (3 kHz and the static correction).
 constexpr double kStaticTargetRel = 0.005;
 /// The truncation error at 2 kHz with the static correction, pad-to-pad cross terms included (issue 10).
 constexpr double kPadCrossRel = 1e-3;

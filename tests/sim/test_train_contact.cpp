@@ -11,7 +11,7 @@
 
 namespace {
 
-constexpr double kG = 9.81;           // [m/s^2], the model's gravity (SPEC §3)
+constexpr double kG = 9.81;           // [m/s^2], the model's gravity (docs/model.md §3)
 constexpr double kRailE = 210e9;      // [Pa], kRailTable
 constexpr double kRailG = 81e9;       // [Pa], kRailTable
 constexpr double kHeadRadius = 1.0;   // rail head radius [m], set below

@@ -29,8 +29,8 @@ using trackdyn::test::close;
 /// displacement), so 1e-6 holds on another CPU with five orders of magnitude to spare.
 constexpr double kPinRel = 1e-6;
 
-constexpr double kG = 9.81;  ///< [m/s^2], the solver's gravity (SPEC section 3)
-/// Static equilibrium converges to a residual of 1e-10 x total weight (SPEC section 3); 1e-9
+constexpr double kG = 9.81;  ///< [m/s^2], the solver's gravity (docs/model.md §3)
+/// Static equilibrium converges to a residual of 1e-10 x total weight (docs/model.md §3); 1e-9
 /// relative on one wheel's force leaves a factor of ~10 for the load being shared by several wheels
 /// and supports.
 constexpr double kStaticRel = 1e-9;

@@ -4,7 +4,7 @@
 
 namespace trackdyn::test {
 
-/// The passenger car of SPEC §4 (car body 40 t, bogies 2.6 t at 17.5 m, wheelsets 1.8 t at 2.5 m).
+/// The bundled passenger car (cases/vehicles/passenger_car.toml: car body 40 t, bogies 2.6 t at 17.5 m, wheelsets 1.8 t at 2.5 m).
 inline vehicle::CarParams spec_car(double wheelset_roll_inertia = 1000.0, double carbody_roll_inertia = 0.0) {
   vehicle::CarParams p;
   p.carbody = {40e3, 2.0e6, carbody_roll_inertia};

@@ -1,4 +1,4 @@
-// Unit tests of the general vehicle model: layout, sign conventions (SPEC §2), structure of K and D, validation.
+// Unit tests of the general vehicle model: layout, sign conventions (docs/model.md §2), structure of K and D, validation.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <string>
@@ -73,7 +73,7 @@ TEST_CASE("sign conventions: roll lowers the right side, pitch raises the front"
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m.num_dofs());
   const double phi = 1e-3;
   q[w.roll] = phi;
-  // z = z0 + y phi with y(right) = +rail_distance/2 (SPEC §2).
+  // z = z0 + y phi with y(right) = +rail_distance/2 (docs/model.md §2).
   CHECK_THAT(m.wheel_displacement(q, ws, 1), WithinRel(0.75 * phi, kRoundOff));
   CHECK_THAT(m.wheel_displacement(q, ws, 0), WithinRel(-0.75 * phi, kRoundOff));
 

@@ -1,4 +1,4 @@
-// Railpads between each rail seat and the rail above it (SPEC §3 "Railpad"), compression χ = u_rail − u_seat:
+// Railpads between each rail seat and the rail above it (docs/model.md §3 "Railpad"), compression χ = u_rail − u_seat:
 // spring and damper in series with the rail's residual flexibility r0, by the low-frequency equivalent S(χ) in
 // parallel with c_s (contact::series_pad, railpad.hpp). The pad force pushes the rail up and the sleeper down:
 // f_rail −= w(x_i) F, f_sleeper += ψ_seat F.

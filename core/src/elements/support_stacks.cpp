@@ -1,4 +1,4 @@
-// The support stack at every bed point (SPEC §3 "Support stack", contact/support.hpp): USP, interface node, void
+// The support stack at every bed point (docs/model.md §3 "Support stack", contact/support.hpp): USP, interface node, void
 // and ballast between a sleeper and the fixed ground. Its internal states are the interface nodes z_n (block
 // support_nodes). The bed force pushes the sleeper up: f_sleeper −= B^T F_bed.
 #include <cmath>

@@ -1,4 +1,4 @@
-// Wheel–rail contact, one per wheel (SPEC §3 "Wheel–rail contact"): δ = z_wheel − u_rail(x_w) − η_rail(x_w) −
+// Wheel–rail contact, one per wheel (docs/model.md §3 "Wheel–rail contact"): δ = z_wheel − u_rail(x_w) − η_rail(x_w) −
 // η_wheel, with the residual flexibility r0 under the wheel and the cross terms r(d) to the pads within the
 // kernel's range (residual_flexibility.hpp):
 //   u_w = u_m + r0 F − Σ r(d_j) S_j,  S_j = S_j0 + k_eff,j r(d_j) F

@@ -1,5 +1,5 @@
 #pragma once
-// A nonlinear spring characteristic F(x) given as points (SPEC §3 "Railpad", pad.curve): piecewise
+// A nonlinear spring characteristic F(x) given as points (docs/model.md §3 "Railpad", pad.curve): piecewise
 // linear through the points, extrapolated beyond them with the end segments' slopes.
 #include <algorithm>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Wheel–rail normal contact laws (SPEC §3 "Wheel–rail contact"). δ = compression of the contact
+// Wheel–rail normal contact laws (docs/model.md §3 "Wheel–rail contact"). δ = compression of the contact
 // [m], positive when the bodies overlap; forces positive in compression.
 #include <algorithm>
 #include <cmath>
@@ -81,7 +81,7 @@ struct SeriesContact {
   double delta = 0.0;  ///< δ [m], the contact's own compression
 };
 
-/// The contact law of one wheel, selected by `model` (SPEC `contact.model`). This type is the one place the
+/// The contact law of one wheel, selected by `model` (the case key `contact.model`, docs/model.md §3 "Wheel–rail contact"). This type is the one place the
 /// wheel–rail law is written: the right-hand side, the static solver, the stability estimate and the energy balance
 /// call it.
 struct WheelRailContact {

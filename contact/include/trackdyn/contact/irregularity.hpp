@@ -1,6 +1,6 @@
 #pragma once
-// Rail surface irregularities η_rail(x) [m] (SPEC §4 [[irregularity]]): z down, so η > 0 is a dip.
-// The contact compression is δ = z_wheel − u_rail − η_rail − η_wheel (SPEC §3).
+// Rail surface irregularities η_rail(x) [m] (docs/case-format.md [[irregularity]]): z down, so η > 0 is a dip.
+// The contact compression is δ = z_wheel − u_rail − η_rail − η_wheel (docs/model.md §3).
 #include <string>
 #include <vector>
 
@@ -33,7 +33,7 @@ class MeasuredProfile {
   std::vector<double> eta_;
 };
 
-/// Reads (x [m], z [m]) from CSV (csv_table.hpp format) and multiplies z by `scale` (SPEC: +1 for
+/// Reads (x [m], z [m]) from CSV (csv_table.hpp format) and multiplies z by `scale` (+1 for
 /// dip data, −1 for height data). Throws trackdyn::InputError with every bad line, non-increasing
 /// x (with its line) and fewer than 2 points.
 MeasuredProfile load_measured_profile_csv(const std::string& path, double scale = 1.0);

@@ -1,5 +1,5 @@
 #pragma once
-// Railpad between rail and rail seat (SPEC §3 "Railpad"): χ = u_rail − u_seat [m] (z down, so
+// Railpad between rail and rail seat (docs/model.md §3 "Railpad"): χ = u_rail − u_seat [m] (z down, so
 // χ > 0 compresses the pad), bilateral because the clips hold the rail.
 //   linear:    F = k χ + c χ̇
 //   nonlinear: F = F_curve(χ) + c χ̇   (pad.curve; then `stiffness` is unused and must be 0)

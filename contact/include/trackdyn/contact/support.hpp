@@ -1,5 +1,5 @@
 #pragma once
-// The support stack at one bed point (SPEC §3 "Support stack"), z down, compression positive:
+// The support stack at one bed point (docs/model.md §3 "Support stack"), z down, compression positive:
 // an optional under-sleeper pad (USP: k_u, c_u) glued to the sleeper, in series with the ballast
 // (k_b, c_b) through a massless interface node z_n, and a clearance (void) g >= 0 between them.
 //   USP:     F_u = k_u (z_s − z_n) + c_u (ż_s − ż_n)

@@ -1,7 +1,7 @@
 #pragma once
-// Wheel out-of-roundness η_wheel(θ) [m] (SPEC §4 [[wheel_defect]]), positive = material removed,
+// Wheel out-of-roundness η_wheel(θ) [m] (docs/case-format.md [[wheel_defect]]), positive = material removed,
 // θ [rad] the angular coordinate of the wheel's material point at the contact, θ = (x − x0)/R + θ0.
-// Every shape is 2π-periodic in θ. δ = z_wheel − u_rail − η_rail − η_wheel (SPEC §3).
+// Every shape is 2π-periodic in θ. δ = z_wheel − u_rail − η_rail − η_wheel (docs/model.md §3).
 #include <cstddef>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The case: every input of one run, in SI, one plain struct per TOML table of SPEC.md §4 with the
+// The case: every input of one run, in SI, one plain struct per TOML table of docs/case-format.md with the
 // member names of the TOML keys. Built by read_case() (case_reader.hpp), which checks every range
 // stated here; values the reader cannot check without the model (rail profile data, step stability,
 // end clearance) are the lead's.
@@ -59,7 +59,7 @@ struct SimulationSettings {
   InitialState initial = InitialState::static_;  ///< static | rest
 };
 
-/// Modal damping: a constant ratio, or ζ_m = ratio · ω_m / ω_pp (SPEC §3, stiffness proportional).
+/// Modal damping: a constant ratio, or ζ_m = ratio · ω_m / ω_pp (docs/model.md §3, stiffness proportional).
 struct DampingSettings {
   double ratio = 0.0;  ///< ζ or ξ [-], >= 0, < 1
   DampingKind proportional = DampingKind::constant;
@@ -67,7 +67,7 @@ struct DampingSettings {
       reference_spacing;  ///< for pinned-pinned [m], > 0; nullopt = first section's spacing
 };
 
-/// Rail steel (SPEC §4 [rail] defaults) and the default wheel steel. Isotropic elasticity has two constants:
+/// Rail steel (docs/case-format.md [rail] defaults) and the default wheel steel. Isotropic elasticity has two constants:
 /// with E and G given, Poisson's ratio is ν = E / (2 G) − 1 = 0.2963, not an independent 0.3 (which with
 /// E = 210 GPa would need G = 80.8 GPa). One steel, one ν: the Timoshenko shear and the Hertz contact agree.
 constexpr double kSteelYoungsModulus = 210e9;  ///< [Pa]
@@ -103,7 +103,7 @@ struct RailSettings {
   bool static_correction = true;  ///< add the residual flexibility of the omitted modes (VALIDATION.md, statics)
 };
 
-/// Sleeper (defaults: SPEC §4, a B70-like monoblock). model = rigid uses mass and roll_inertia
+/// Sleeper (defaults: docs/case-format.md, a B70-like monoblock). model = rigid uses mass and roll_inertia
 /// only.
 struct SleeperSettings {
   SleeperModel model = SleeperModel::beam;
@@ -131,7 +131,7 @@ struct TrackSettings {
   double end_clearance = 6.0;  ///< least wheelset distance from a rail end [m], >= 0
 };
 
-/// Railpad per rail seat: F = kχ + cχ̇, or F = F_curve(χ) + cχ̇ (SPEC §3).
+/// Railpad per rail seat: F = kχ + cχ̇, or F = F_curve(χ) + cχ̇ (docs/model.md §3).
 struct PadSettings {
   std::optional<double> stiffness;  ///< k_p [N/m], > 0; absent iff curve is given
   double damping = 0.0;             ///< c_p [N s/m], >= 0
@@ -149,7 +149,7 @@ struct BallastSettings {
 /// Under-sleeper pad per sleeper (in series with the ballast).
 struct UspSettings {
   double stiffness = 0.0;  ///< k_u [N/m], > 0
-  double damping = 0.0;    ///< c_u [N s/m], >= 0; > 0 when the ballast has damping (SPEC §3)
+  double damping = 0.0;    ///< c_u [N s/m], >= 0; > 0 when the ballast has damping (docs/model.md §3)
 };
 
 struct Section {
@@ -183,7 +183,7 @@ struct SpringDamper {
   double damping = 0.0;    ///< [N s/m], >= 0
 };
 
-/// The shorthand tables of SPEC §4's [vehicle] (types wheelset, bogie, car).
+/// The shorthand tables of [vehicle] (types wheelset, bogie, car; docs/case-format.md).
 struct CarbodySettings {
   double mass = 0.0;                    ///< [kg], > 0
   std::optional<double> pitch_inertia;  ///< [kg m^2], > 0
@@ -208,7 +208,7 @@ struct WheelsetTable {
   double load = 0.0;                   ///< dead load on the wheelset [N], >= 0
 };
 
-/// The general form (type = bodies), SPEC §4. x is in the vehicle frame, positive forward.
+/// The general form (type = bodies), docs/case-format.md. x is in the vehicle frame, positive forward.
 struct BodySettings {
   std::string name;
   double mass = 0.0;                    ///< [kg], > 0
@@ -326,7 +326,7 @@ struct Case {
   SweepSettings sweep;
 };
 
-/// SPEC §2: sleeper 1 at x = overhang, sleeper i+1 at x_i + s (s of the section holding sleeper
+/// docs/model.md §2: sleeper 1 at x = overhang, sleeper i+1 at x_i + s (s of the section holding sleeper
 /// i+1). Size Ns.
 std::vector<double> sleeper_positions(const TrackSettings& track,
                                       const std::vector<Section>& sections);

@@ -1,5 +1,5 @@
 #pragma once
-// Overrides on a case's TOML tree (SPEC §4): used by read_case for --set and by the sweep engine.
+// Overrides on a case's TOML tree (docs/case-format.md): used by read_case for --set and by the sweep engine.
 #include <toml++/toml.h>
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Reading a case file (SPEC.md §4): includes, --set overrides, units, defaults and every range
+// Reading a case file (docs/case-format.md): includes, --set overrides, units, defaults and every range
 // check, with all problems reported together as one trackdyn::InputError ("file:line:column: key:
 // message").
 #include <functional>
@@ -14,7 +14,7 @@
 namespace trackdyn::core {
 
 /// Reads `path`, merges its includes (paths relative to the including file; the including file
-/// wins), applies the overrides ("KEY=VALUE", SPEC §4) and converts. Throws InputError with every
+/// wins), applies the overrides ("KEY=VALUE", docs/case-format.md) and converts. Throws InputError with every
 /// problem found.
 Case read_case(const std::string& path, const std::vector<std::string>& overrides = {});
 

@@ -1,5 +1,5 @@
 #pragma once
-// Zero-phase low-pass filtering of stored time series (SPEC §3 "Summary metrics": 4th-order Butterworth
+// Zero-phase low-pass filtering of stored time series (docs/model.md §3 "Summary metrics": 4th-order Butterworth
 // applied forwards and backwards).
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A small HDF5 writer for the run output of SPEC.md §6: fixed datasets and attributes, and buffered time series
+// A small HDF5 writer for the run output of docs/outputs.md: fixed datasets and attributes, and buffered time series
 // (extendible along the first axis, chunked, shuffle + deflate). HDF5's own error printing is off; every HDF5
 // failure is rethrown as trackdyn::OutputError naming the file, the object and the operation.
 //
@@ -57,7 +57,7 @@ class H5Writer {
   /// Integer data (indices, counts), stored as 64-bit signed integers, with a `units` attribute ("1" or "-").
   void write(const std::string& path, const std::int64_t* data, const std::vector<hsize_t>& shape,
              const std::string& units);
-  /// A 1-D dataset of variable-length UTF-8 strings (dof names, sweep keys). Its `units` attribute (SPEC §6:
+  /// A 1-D dataset of variable-length UTF-8 strings (dof names, sweep keys). Its `units` attribute (docs/outputs.md:
   /// every dataset has one) is `units`, empty by default for names.
   void write_strings(const std::string& path, const std::vector<std::string>& values,
                      const std::string& units = "");

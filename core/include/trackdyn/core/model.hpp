@@ -22,7 +22,7 @@ namespace trackdyn::core {
 
 inline constexpr double kGravity = vehicle::kGravity;  ///< g [m/s^2]: one value for track and vehicle
 
-/// Modal damping per mode: v' = f - c v - k q with c = 2 zeta omega, k = omega^2 (SPEC §3 "Modal equations").
+/// Modal damping per mode: v' = f - c v - k q with c = 2 zeta omega, k = omega^2 (docs/model.md §3 "Modal equations").
 struct ModalCoefficients {
   Eigen::VectorXd omega2;  ///< omega_n^2 [1/s^2]
   Eigen::VectorXd c;       ///< 2 zeta_n omega_n [1/s]

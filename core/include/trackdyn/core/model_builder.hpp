@@ -28,7 +28,7 @@ struct SizeEstimate {
   double output_bytes = 0;     ///< the run's HDF5 file, uncompressed
   double memory_bytes() const { return mode_table_bytes + jacobian_bytes + model_bytes + buffer_bytes; }
 };
-/// Hard limits (SPEC "Limits"; each also bounded by the memory check below).
+/// Hard limits (docs/model.md §3 "Limits"; each also bounded by the memory check below).
 constexpr double kMaxSteps = 1e9;    ///< rk4 steps of one run: about a day at 100 us per step
 constexpr double kMaxSamples = 1e8;  ///< output samples of one run: 10 kHz over 2.8 h of simulated time
 /// Estimates the sizes of a case (see SizeEstimate).
@@ -47,7 +47,7 @@ void check_output_fits(const SizeEstimate& est, const std::string& path);
 struct BedLayout {
   std::vector<double> y, share;
 };
-/// The bed points of a sleeper (SPEC §3, sleeper.bed_points):
+/// The bed points of a sleeper (docs/model.md §3, sleeper.bed_points):
 /// - support = "rail-seats": one point under each rail seat, half each.
 /// - bed_points given: that many equal strips, each point at its strip's centre.
 /// - otherwise a rigid sleeper without a void: the two-point Gauss rule, y = +-L/(2 sqrt 3), half each. A rigid
@@ -69,7 +69,7 @@ struct ModelInfo {
   double rail_head_radius = 0;     ///< [m]
   double pinned_pinned_hz = 0;     ///< at damping.reference_spacing [Hz]
   double start = 0, end = 0;       ///< first wheelset's x at t = 0 and at the end [m]
-  /// Summary window [m] (SPEC §3: "auto" = [start + 3 m, end]); a wheelset's extremes count while it is inside.
+  /// Summary window [m] (docs/model.md §3: "auto" = [start + 3 m, end]); a wheelset's extremes count while it is inside.
   double window_start = 0, window_end = 0;
   /// Per wheelset: whether it is inside the window at some point of the run (else its extremes are missing).
   std::vector<bool> enters_window;

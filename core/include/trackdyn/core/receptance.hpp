@@ -1,5 +1,5 @@
 #pragma once
-// The linearised track's point receptance in the frequency domain (SPEC §5 `trackdyn receptance`, issue 3): the
+// The linearised track's point receptance in the frequency domain (docs/cli.md `trackdyn receptance`, issue 3): the
 // same modal model as the time-domain solver (rhs.cpp), without the vehicle, linearised at the state under the
 // track's own weight, and a unit harmonic force F e^{iωt} at x on one rail or on both rails in phase.
 //
@@ -27,7 +27,7 @@
 // the receptance use the general assembled solve instead (PointReceptance::assembled, receptance_dense.cpp): every
 // substructure's and element's complex stiffness in the modal coordinates, one dense solve per frequency.
 //
-// Linearisation (SPEC §3 "Support stack"): a tensionless ballast under compression and a bilateral one are
+// Linearisation (docs/model.md §3 "Support stack"): a tensionless ballast under compression and a bilateral one are
 // linear; a bed point whose ballast is open in the self-weight state (a void: gap above the sleeper's sag) has no
 // ballast stiffness. The self-weight state is solved (static_solver.hpp, the track alone) only when it matters: a
 // gap > 0 or a nonlinear pad curve, with gravity on; otherwise a point with gap 0 counts as closed and one with a

@@ -1,5 +1,5 @@
 #pragma once
-// Static correction for modal truncation (SPEC §3 "Modal truncation").
+// Static correction for modal truncation (docs/model.md §3 "Modal truncation").
 //
 // A point force on a Timoshenko rail converges slowly in modes: the omitted modes (omega > omega_max) leave a
 // local compliance r = sum_{n: omega_n > omega_max} w_n(x)^2 / omega_n^2 (mass-normalised modes). Away from the

@@ -1,6 +1,6 @@
 #pragma once
 // The coupled right-hand side (STYLE: one functor, no allocation): rails, sleepers, support nodes and vehicle
-// coupled through railpads, support stacks and wheel–rail contact (SPEC §3).
+// coupled through railpads, support stacks and wheel–rail contact (docs/model.md §3).
 #include <Eigen/Core>
 #include <vector>
 

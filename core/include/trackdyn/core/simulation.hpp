@@ -1,6 +1,6 @@
 #pragma once
 // One run of a case: static initial state, time integration (or the static analysis), HDF5 output and the
-// summary metrics (SPEC §3 "Integration", "Summary metrics"; §6).
+// summary metrics (docs/model.md §3 "Integration", "Summary metrics"; docs/outputs.md).
 #include <atomic>
 #include <functional>
 #include <string>
@@ -49,7 +49,7 @@ std::string case_hash(const Case& c);
 
 class H5Writer;
 
-/// The part of a run file's header that says what it is (SPEC §6): root attributes schema_version,
+/// The part of a run file's header that says what it is (docs/outputs.md): root attributes schema_version,
 /// trackdyn_version, status = "partial" (until the writer sets it complete), title and case_hash, and the case as
 /// given and resolved (/case/source, /case/resolved). Shared by `run` and `receptance`.
 void write_case_header(H5Writer& h5, const Case& c);

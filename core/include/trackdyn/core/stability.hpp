@@ -1,5 +1,5 @@
 #pragma once
-// The largest stable step of the explicit rk4 integrator (SPEC §3 "Integration"), from the extreme eigenvalues of
+// The largest stable step of the explicit rk4 integrator (docs/model.md §3 "Integration"), from the extreme eigenvalues of
 // the right-hand side's Jacobian tested against rk4's own stability region.
 //
 // The eigenvalues: Arnoldi Ritz values (Spectra's GenEigsSolver, largest magnitude) on Jacobian-vector products,

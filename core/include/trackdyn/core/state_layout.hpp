@@ -2,7 +2,7 @@
 // The one state layout (STYLE "Named state blocks"): every block's name, offset, size and kind in the state
 // vector. Nothing else computes offsets. The built-in blocks, in order: rail 0 (q, v), rail 1 (q, v), sleepers
 // (q, v), support nodes z_n, vehicle (q, v); an element with internal states appends its own first-order block
-// (add_block). Modal blocks hold the modal displacement q and modal velocity v (SPEC §3 "Modal equations").
+// (add_block). Modal blocks hold the modal displacement q and modal velocity v (docs/model.md §3 "Modal equations").
 //
 // The kind tells every algorithm what a block is without knowing who owns it: a displacement block's equation
 // is the rate of its velocity partner (static solver), a velocity block is scaled by its displacement partner

@@ -1,5 +1,5 @@
 #pragma once
-// Static equilibrium (SPEC §3 "Initial state"): all accelerations and node rates zero with every velocity zero,
+// Static equilibrium (docs/model.md §3 "Initial state"): all accelerations and node rates zero with every velocity zero,
 // including gaps and Hertz contact, by a semismooth Newton method with a backtracking line search. The residual is
 // the right-hand side itself (the same functor the integrator uses, so statics and dynamics cannot disagree); the
 // Jacobian is assembled from every substructure's and element's tangent (tangent.hpp) and solved by its structure

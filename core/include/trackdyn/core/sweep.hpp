@@ -1,5 +1,5 @@
 #pragma once
-// The cases of a sweep (SPEC §4 [sweep], §5 `trackdyn sweep`): designs × grid, their overrides and file names,
+// The cases of a sweep (docs/case-format.md [sweep], docs/cli.md `trackdyn sweep`): designs × grid, their overrides and file names,
 // and the grid values in SI for the summary table.
 //
 // Order: designs = "base" (the case as written) followed by each [[sweep.variant]] in file order; for each design

@@ -1,5 +1,5 @@
 #pragma once
-// Running the cases of a sweep as child processes (SPEC §5 `trackdyn sweep`): each case is
+// Running the cases of a sweep as child processes (docs/cli.md `trackdyn sweep`): each case is
 // `EXE run CASE -o DIR/NAME.h5.part --set K=V ...` with its stdout and stderr in DIR/NAME.log, so a sweep case is a
 // single run by construction. A complete file whose case_hash matches the case is reused. Each child holds the
 // case's lock (DIR/NAME.h5.lock) and gets SIGTERM when the sweep dies (PR_SET_PDEATHSIG). A child that exits

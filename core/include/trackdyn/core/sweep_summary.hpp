@@ -1,5 +1,5 @@
 #pragma once
-// The sweep's summary table (SPEC §5): one row per case in sweep order, from each complete case file's /summary,
+// The sweep's summary table (docs/cli.md): one row per case in sweep order, from each complete case file's /summary,
 // written as DIR/summary.h5 (group /summary, one dataset per column with first axis = case, a `units` attribute on
 // each, the column order in the group's `columns` attribute) and DIR/summary.csv (header cells "name [units]";
 // per-wheelset arrays flattened to one column per wheelset and rail). Both are read by

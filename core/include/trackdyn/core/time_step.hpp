@@ -1,5 +1,5 @@
 #pragma once
-// The rk4 step of a run (SPEC §3 "Integration", docs/case-format.md "Step"): a fixed simulation.time_step, or
+// The rk4 step of a run (docs/model.md §3 "Integration", docs/case-format.md "Step"): a fixed simulation.time_step, or
 // "auto" (the default): h_auto = min(0.8 h_stable, h_acc).
 //   h_stable  estimate_stability(...).h_max, the largest step inside rk4's stability region (stability.hpp);
 //   h_acc     1 / (20 f_max): at least kStepsPerPeriod steps per period of the highest frequency f_max that the

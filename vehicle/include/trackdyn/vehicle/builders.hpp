@@ -1,5 +1,5 @@
 #pragma once
-// Builders of the common vehicle models (SPEC §4 [vehicle] type = wheelset | bogie | car, and [[train.vehicle]]).
+// Builders of the common vehicle models (docs/case-format.md [vehicle] type = wheelset | bogie | car, and [[train.vehicle]]).
 // Each returns the general description; build it with VehicleModel. Each throws InputError with every problem
 // of its parameters' validate().
 //
@@ -7,7 +7,7 @@
 // element at y = 0. When either body has a roll coordinate it is split into two elements (k/2, c/2) at
 // y = -b/2 (left, ".left") and y = +b/2 (right, ".right"), b = the given lateral spacing (0: the rail distance),
 // so that the bounce stiffness stays k and the roll stiffness is 2 (k/2)(b/2)^2 = k b^2 / 4 (the same for c).
-// Primary suspension is per wheelset, secondary per bogie (SPEC §2).
+// Primary suspension is per wheelset, secondary per bogie (docs/model.md §2).
 #include <string>
 #include <vector>
 
@@ -62,7 +62,7 @@ struct BogieParams {
   std::vector<InputProblem> validate() const;
 };
 
-/// A car: car body on two bogies, each on two wheelsets (SPEC §4 type = "car").
+/// A car: car body on two bogies, each on two wheelsets (docs/case-format.md type = "car").
 struct CarParams {
   RigidBodyParams carbody;                ///< bounce + pitch (+ roll)
   double carbody_load = 0.0;              ///< payload on the car body [N], >= 0
@@ -93,7 +93,7 @@ VehicleDescription make_bogie(const BogieParams& params);
 VehicleDescription make_car(const CarParams& params);
 
 /// A train. offsets[i] [m] = distance by which vehicle i's front-most wheelset is behind the train's front
-/// wheelset (that of vehicle 0), so offsets[0] = 0 and a later vehicle has a larger offset (SPEC §2, §4 "its front
+/// wheelset (that of vehicle 0), so offsets[0] = 0 and a later vehicle has a larger offset (docs/model.md §2, docs/case-format.md "its front
 /// wheelset behind the train's"). Every vehicle's front wheelset must be behind the previous vehicle's rear
 /// wheelset (so the wheelsets are numbered vehicle by vehicle), and all share one rail distance.
 /// Bodies and suspensions are renamed "<vehicle name><i+1>.<name>" (i 0-based; "vehicle" when the name is

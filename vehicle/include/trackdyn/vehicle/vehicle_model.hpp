@@ -1,12 +1,12 @@
 #pragma once
 // Lumped-mass vehicle: rigid bodies (bounce; pitch and roll where they have inertia) joined by linear
-// spring-dampers, wheelsets with two wheels. Equation of motion (SPEC §3 "Vehicle"; Nielsen & Igeland 1995,
+// spring-dampers, wheelsets with two wheels. Equation of motion (docs/model.md §3 "Vehicle"; Nielsen & Igeland 1995,
 // "Vertical dynamic interaction between train and track - influence of wheel and track imperfections",
 // J. Sound Vib. 187(5), §2.1):
 //
 //   M q'' + D q' + K q = f_g + f_c
 //
-// Conventions (SPEC §2): x forward in the vehicle's own frame, y to the right, z DOWN. The point (x, y) of a body
+// Conventions (docs/model.md §2): x forward in the vehicle's own frame, y to the right, z DOWN. The point (x, y) of a body
 // with centre x_b moves by  z(x, y) = z_b + y phi - (x - x_b) theta  (roll phi lowers the right side, pitch theta
 // raises the front). Rail 0 = left wheel at y = -rail_distance/2, rail 1 = right wheel at y = +rail_distance/2.
 // A contact force F >= 0 (compression) pushes the wheel UP: f_c = -F * d z_wheel / d q.
@@ -51,7 +51,7 @@ struct Suspension {
   std::vector<InputProblem> validate() const;
 };
 
-/// The general vehicle description (SPEC §4 type = "bodies"); builders.hpp produces the common ones.
+/// The general vehicle description (docs/case-format.md type = "bodies"); builders.hpp produces the common ones.
 struct VehicleDescription {
   std::string name;              ///< used as the dof prefix in a train
   double rail_distance = 1.5;    ///< distance between the rails' centre lines [m], > 0
