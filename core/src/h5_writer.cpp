@@ -21,9 +21,9 @@ namespace {
 /// Target size of one chunk of a time series: 64 KiB is in the range the HDF5 guide recommends (10
 /// KiB–1 MiB) and fits the default 1 MiB chunk cache many times over.
 constexpr std::size_t kChunkBytes = 64 * 1024;
-/// Deflate level for time series: level 4 with shuffle gives most of level 9's ratio on smooth
-/// doubles at a fraction of its time.
-constexpr unsigned kDeflateLevel = 4;
+/// Deflate level for time series: with shuffle, level 1 stores a run 1.4 % larger than level 4 did (one-eighth car,
+/// 11.10 vs 10.95 MB) and writes it in less time; the compression was half of that run's 0.48 s.
+constexpr unsigned kDeflateLevel = 1;
 
 /// HDF5 1.10 crashes in its exit-time clean-up (H5F__close_cb from H5_term_library) on a file whose H5Fclose failed,
 /// e.g. a flush on a full disk or past `ulimit -f`: the program reported the file error and then died of SIGSEGV.
