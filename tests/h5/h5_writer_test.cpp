@@ -278,7 +278,7 @@ TEST_CASE("series are chunked (about 64 KiB), extendible, shuffled and deflated"
   }
   CHECK(shuffle);
   CHECK(deflate);
-  CHECK(level == 4);
+  CHECK(level == 1);  // h5_writer.cpp kDeflateLevel: level 1 since the one-eighth car spent half its run in zlib
 
   const hid_t space = H5Dget_space(d);
   hsize_t dims[3];
