@@ -215,31 +215,6 @@ void check_finite(const Model& m, const Scenario& s, const State& x, double t) {
 /// 30-100 Hz, sleeper passing 40-150 Hz at 100-300 km/h on 0.6 m).
 constexpr double kVelocityScaleOmega = 2.0 * M_PI * 100.0;
 
-/// Per-block scales s of the state: the adaptive integrators advance y = x / s, so that abs_tolerance and
-/// rel_tolerance are fractions of each block's typical magnitude (docs/model.md §3). A displacement block's scale is its
-/// largest magnitude in the static state (the largest of all blocks when that is 0, e.g. with gravity off; 1
-/// when every block is 0); a velocity block's is its displacement block's times kVelocityScaleOmega.
-Eigen::VectorXd block_scales(const StateLayout& layout, const State& x_static) {
-  const std::vector<Block>& blocks = layout.blocks();
-  std::vector<double> magnitude(blocks.size(), 0.0);  // of each displacement and first-order block
-  double fallback = 0.0;
-  for (std::size_t i = 0; i < blocks.size(); ++i)
-    if (blocks[i].kind != BlockKind::kVelocity && blocks[i].size > 0) {
-      magnitude[i] = x_static.segment(blocks[i].offset, blocks[i].size).cwiseAbs().maxCoeff();
-      fallback = std::max(fallback, magnitude[i]);
-    }
-  if (!(fallback > 0.0)) fallback = 1.0;
-  Eigen::VectorXd s(layout.size());
-  for (const Block& b : blocks) {
-    if (b.size == 0) continue;
-    const bool velocity = b.kind == BlockKind::kVelocity;
-    const double mag = magnitude[static_cast<std::size_t>(velocity ? b.partner : &b - blocks.data())];
-    const double q_scale = mag > 0.0 ? mag : fallback;
-    s.segment(b.offset, b.size).setConstant(velocity ? q_scale * kVelocityScaleOmega : q_scale);
-  }
-  return s;
-}
-
 struct AdaptiveResult {
   long steps = 0;         ///< accepted steps
   double end_time = 0.0;  ///< [s]
@@ -249,7 +224,8 @@ struct AdaptiveResult {
 /// dopri5 (controlled, dense output: samples interpolated at t_k = k / rate) or rkf78 (controlled; every sample
 /// time is a step end, as odeint's integrate_times does it, since Boost 1.74 has no dense output for it).
 /// sample(k, t_k, x) gets each sample with ws and dxdt at (x, t_k); accept(dt) follows every accepted step with ws
-/// at its end. Both use the scaled state of block_scales(); the step never exceeds one sample interval.
+/// at its end. Both use the scaled state of block_scales() (state_layout.hpp: tolerances are fractions of each
+/// block's magnitude in the static state, docs/model.md §3); the step never exceeds one sample interval.
 template <class Sample, class Accept, class Stop>
 AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Scenario& s, const Rhs& rhs,
                                   const State& x_static, State& x, State& dxdt, long nsamples, double duration,
@@ -260,7 +236,7 @@ AdaptiveResult integrate_adaptive(const Case& c, const Model& m, const Scenario&
   const double abs_tol = c.simulation.abs_tolerance;
   const double rel_tol = c.simulation.rel_tolerance;
   const double dt_max = 1.0 / rate;
-  const Eigen::VectorXd scale = block_scales(m.layout, x_static);
+  const Eigen::VectorXd scale = block_scales(m.layout, x_static, kVelocityScaleOmega);
   const Eigen::VectorXd inv_scale = scale.cwiseInverse();
   State xb(x.size()), db(x.size());
   auto system = [&](const State& y, State& dy, double t) {

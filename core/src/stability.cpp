@@ -72,31 +72,6 @@ double steepest_compression(const contact::Railpad& pad, double r0) {
   return e + r0 * pad.curve->value(e);  // chi_m = e + r0 S, S = F(e)
 }
 
-/// Per-block scales about the linearisation state (as simulation.cpp's block_scales about the static state): a
-/// displacement or first-order block's largest magnitude, the largest of all where it is 0; a velocity block's
-/// its partner's times omega [1/s].
-Eigen::VectorXd scales(const StateLayout& layout, const State& x, double omega) {
-  const std::vector<Block>& blocks = layout.blocks();
-  std::vector<double> mag(blocks.size(), 0.0);
-  double fallback = 0.0;
-  for (std::size_t i = 0; i < blocks.size(); ++i)
-    if (blocks[i].kind != BlockKind::kVelocity && blocks[i].size > 0) {
-      mag[i] = x.segment(blocks[i].offset, blocks[i].size).cwiseAbs().maxCoeff();
-      fallback = std::max(fallback, mag[i]);
-    }
-  if (!(fallback > 0.0)) fallback = 1.0;
-  Eigen::VectorXd s(layout.size());
-  for (std::size_t i = 0; i < blocks.size(); ++i) {
-    const Block& b = blocks[i];
-    if (b.size == 0) continue;
-    const bool velocity = b.kind == BlockKind::kVelocity;
-    const double m = mag[velocity ? static_cast<std::size_t>(b.partner) : i];
-    const double q = m > 0.0 ? m : fallback;
-    s.segment(b.offset, b.size).setConstant(velocity ? q * omega : q);
-  }
-  return s;
-}
-
 /// y = D^-1 J D v by forward differences of the right-hand side about x0 (Spectra's operator interface).
 class JacobianProduct {
  public:
@@ -233,7 +208,7 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
     const Linearised lin = linearisation_state(m, scenario);
     Workspace ws(m);
     const Rhs rhs(m, lin.scenario, ws);
-    const Eigen::VectorXd scale = scales(m.layout, lin.x, std::max(rho_local, 2 * M_PI * 100.0));
+    const Eigen::VectorXd scale = block_scales(m.layout, lin.x, std::max(rho_local, 2 * M_PI * 100.0));
     JacobianProduct op(rhs, lin.x, scale);
     // A right-hand side that is not finite at the linearisation state (a model the reader let through that
     // diverges at rest) leaves the local estimates to set the limit.

@@ -1,5 +1,6 @@
 #include "trackdyn/core/state_layout.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace trackdyn::core {
@@ -32,6 +33,28 @@ std::string StateLayout::block_of(int i) const {
   for (const Block& b : blocks_)
     if (i >= b.offset && i < b.offset + b.size) return b.name;
   return "outside the state";
+}
+
+Eigen::VectorXd block_scales(const StateLayout& layout, const Eigen::VectorXd& x, double velocity_omega) {
+  const std::vector<Block>& blocks = layout.blocks();
+  std::vector<double> magnitude(blocks.size(), 0.0);  // of each displacement and first-order block
+  double fallback = 0.0;
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    if (blocks[i].kind != BlockKind::kVelocity && blocks[i].size > 0) {
+      magnitude[i] = x.segment(blocks[i].offset, blocks[i].size).cwiseAbs().maxCoeff();
+      fallback = std::max(fallback, magnitude[i]);
+    }
+  if (!(fallback > 0.0)) fallback = 1.0;
+  Eigen::VectorXd s(layout.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const Block& b = blocks[i];
+    if (b.size == 0) continue;
+    const bool velocity = b.kind == BlockKind::kVelocity;
+    const double mag = magnitude[velocity ? static_cast<std::size_t>(b.partner) : i];
+    const double q_scale = mag > 0.0 ? mag : fallback;
+    s.segment(b.offset, b.size).setConstant(velocity ? q_scale * velocity_omega : q_scale);
+  }
+  return s;
 }
 
 }  // namespace trackdyn::core

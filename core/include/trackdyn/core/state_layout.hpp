@@ -7,6 +7,7 @@
 // The kind tells every algorithm what a block is without knowing who owns it: a displacement block's equation
 // is the rate of its velocity partner (static solver), a velocity block is scaled by its displacement partner
 // (adaptive error control), a first-order block is its own equation.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,11 @@ class StateLayout {
   int n_rail_ = 0, n_sleeper_ = 0, n_nodes_ = 0, n_vehicle_ = 0, size_ = 0;
   std::vector<Block> blocks_;
 };
+
+/// Per-block scales of a state x: a displacement or first-order block's is its largest magnitude in x (the largest
+/// of all blocks where that is 0, e.g. with gravity off; 1 when every block is 0); a velocity block's is its
+/// displacement partner's times `velocity_omega` [1/s]. The adaptive integrators advance x / s (simulation.cpp);
+/// the stability estimate's Jacobian products perturb x along s (stability.cpp).
+Eigen::VectorXd block_scales(const StateLayout& layout, const Eigen::VectorXd& x, double velocity_omega);
 
 }  // namespace trackdyn::core
