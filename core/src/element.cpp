@@ -41,23 +41,13 @@ void DynamicStiffness::add_outer(const ModalPoint& p, const ModalPoint& q, std::
 }
 
 void DynamicStiffness::add_spring(const ModalPoint& a, const ModalPoint& b, std::complex<double> kappa) {
-  // K += kappa d d^T, d = p_a − p_b
-  const ModalPoint* pts[2] = {&a, &b};
-  const double sign[2] = {1.0, -1.0};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) add_outer(*pts[i], *pts[j], kappa * sign[i] * sign[j]);
+  spring_outer_products(a, b, [&](const ModalPoint& p, const ModalPoint& q, double s) { add_outer(p, q, kappa * s); });
 }
 
 void DynamicStiffness::add_coupling(const ModalPoint& a1, const ModalPoint& b1, const ModalPoint& a2,
                                     const ModalPoint& b2, std::complex<double> c) {
-  const ModalPoint* p1[2] = {&a1, &b1};
-  const ModalPoint* p2[2] = {&a2, &b2};
-  const double sign[2] = {1.0, -1.0};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) {
-      add_outer(*p1[i], *p2[j], c * sign[i] * sign[j]);
-      add_outer(*p2[j], *p1[i], c * sign[i] * sign[j]);
-    }
+  coupling_outer_products(a1, b1, a2, b2,
+                          [&](const ModalPoint& p, const ModalPoint& q, double s) { add_outer(p, q, c * s); });
 }
 
 std::complex<double> DynamicStiffness::dot(const ModalPoint& p, const Eigen::VectorXcd& v) const {

@@ -106,22 +106,13 @@ void Tangent::add_outer(const ModalPoint& row, const ModalPoint& col, double c) 
 }
 
 void Tangent::add_spring(const ModalPoint& a, const ModalPoint& b, double k) {
-  const ModalPoint* pts[2] = {&a, &b};
-  const double sign[2] = {1.0, -1.0};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) add_outer(*pts[i], *pts[j], -k * sign[i] * sign[j]);
+  spring_outer_products(a, b, [&](const ModalPoint& p, const ModalPoint& q, double s) { add_outer(p, q, -k * s); });
 }
 
 void Tangent::add_coupling(const ModalPoint& a1, const ModalPoint& b1, const ModalPoint& a2, const ModalPoint& b2,
                            double c) {
-  const ModalPoint* p1[2] = {&a1, &b1};
-  const ModalPoint* p2[2] = {&a2, &b2};
-  const double sign[2] = {1.0, -1.0};
-  for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) {
-      add_outer(*p1[i], *p2[j], c * sign[i] * sign[j]);
-      add_outer(*p2[j], *p1[i], c * sign[i] * sign[j]);
-    }
+  coupling_outer_products(a1, b1, a2, b2,
+                          [&](const ModalPoint& p, const ModalPoint& q, double s) { add_outer(p, q, c * s); });
 }
 
 void Tangent::add(int rate, int state, double value) {

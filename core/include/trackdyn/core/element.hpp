@@ -58,6 +58,30 @@ struct ModalPoint {
   }
 };
 
+/// A spring between points a and b as outer products: (p_a − p_b)(p_a − p_b)^T = Σ_ij s_i s_j p_i p_j^T with
+/// s = (1, −1); calls outer(p_i, p_j, s_i s_j) for each of the four (DynamicStiffness, Tangent).
+template <class Outer>
+void spring_outer_products(const ModalPoint& a, const ModalPoint& b, Outer&& outer) {
+  const ModalPoint* p[2] = {&a, &b};
+  const double sign[2] = {1.0, -1.0};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) outer(*p[i], *p[j], sign[i] * sign[j]);
+}
+/// The symmetric coupling of two springs' compressions d_1 = p_a1 − p_b1, d_2 = p_a2 − p_b2 as outer products:
+/// d_1 d_2^T + d_2 d_1^T; calls outer(row point, column point, sign) for each of the eight.
+template <class Outer>
+void coupling_outer_products(const ModalPoint& a1, const ModalPoint& b1, const ModalPoint& a2, const ModalPoint& b2,
+                             Outer&& outer) {
+  const ModalPoint* p1[2] = {&a1, &b1};
+  const ModalPoint* p2[2] = {&a2, &b2};
+  const double sign[2] = {1.0, -1.0};
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      outer(*p1[i], *p2[j], sign[i] * sign[j]);
+      outer(*p2[j], *p1[i], sign[i] * sign[j]);
+    }
+}
+
 /// The modal point of rail r at x, and of a sleeper's modal block at mode values phi (model.hpp's Model).
 ModalPoint rail_point(const Model& m, int rail, double x);
 ModalPoint sleeper_point(const Model& m, int sleeper, const Eigen::VectorXd& phi);
