@@ -136,7 +136,9 @@ int cmd_check(const CaseArgs& a) {
   const StepChoice step = choose_time_step(given, b.model, b.scenario);
   const Case c = with_time_step(given, step);
   const Model& m = b.model;
-  const StabilityEstimate est = estimate_stability(m, b.scenario, c.simulation.time_step);
+  // (a static analysis chooses no step, but its report still shows the estimate)
+  const StabilityEstimate est =
+      step.stability ? *step.stability : estimate_stability(m, b.scenario, c.simulation.time_step);
   std::ostream nowhere(nullptr);
   std::ostream& os = a.json ? nowhere : std::cout;
   json j;

@@ -608,8 +608,8 @@ RunSummary run_case(const Case& given, const RunOptions& options) {
   const Case c = with_time_step(given, step);
   Run run(c, options, built, wall0);
 
-  // Input the model reveals, checked before any file is written.
-  require_stable_step(c, run.m, run.scenario);
+  // Input the model reveals, checked before any file is written (by the estimate the step was chosen with).
+  if (step.stability) require_stable_step(c, *step.stability);
 
   const std::unique_ptr<H5Writer> h5 = open_output(c, run.m, run.info, options);
   if (h5 && c.simulation.analysis == Analysis::dynamic) {

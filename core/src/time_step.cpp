@@ -91,7 +91,7 @@ StepChoice choose_time_step(const Case& c, const Model& m, const Scenario& s) {
     if (!top || t.frequency > top->frequency) top = &t;
   const double inf = std::numeric_limits<double>::infinity();
   out.h_acc = top ? 1.0 / (kStepsPerPeriod * top->frequency) : inf;
-  const StabilityEstimate est = estimate_stability(m, s, c.simulation.time_step);
+  StabilityEstimate est = estimate_stability(m, s, c.simulation.time_step);
   out.h_stable = kStableFraction * est.h_max;
   if (!out.automatic) {
     out.h = c.simulation.time_step;
@@ -107,6 +107,9 @@ StepChoice choose_time_step(const Case& c, const Model& m, const Scenario& s) {
     out.h = 1.0 / c.simulation.output_rate;  // nothing to resolve and no stability bound: one step per sample
     out.source = "output_rate (no frequency and no stability bound)";
   }
+  est.h_rho = out.h * est.rho;
+  est.h_omega = out.h * est.omega_max;
+  out.stability = std::move(est);
   return out;
 }
 

@@ -13,12 +13,14 @@
 //             - with simulation.resolve_rail_modes, the highest rail mode the stored series can hold,
 //               min(highest rail mode, output_rate / 2).
 // h_auto is rounded down to three significant digits.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "trackdyn/core/case.hpp"
 #include "trackdyn/core/model.hpp"
 #include "trackdyn/core/scenario.hpp"
+#include "trackdyn/core/stability.hpp"
 
 namespace trackdyn::core {
 
@@ -42,6 +44,9 @@ struct StepChoice {
   double h_acc = 0.0;       ///< 1 / (kStepsPerPeriod f_max) [s] (infinite without a frequency)
   std::string source;       ///< what set h: "fixed", "stability (...)" or the highest frequency's term
   std::vector<StepTerm> terms;  ///< every frequency considered, in the order above
+  /// The stability estimate h_stable came from, with h_rho and h_omega at h (a dynamic run only): `check` prints
+  /// it and the step rule (require_stable_step) judges h by it, so the eigenvalue iteration runs once.
+  std::optional<StabilityEstimate> stability;
 };
 
 /// The step of a dynamic run of c on its built model (a static analysis takes none: h = 0, source "static").
