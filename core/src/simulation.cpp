@@ -504,8 +504,10 @@ void run_rk4(Run& run, SummaryTracker& tracker, double duration, Sample&& sample
     }
     if (k == nsteps) break;
     if (stopped()) { run.status = "partial"; break; }
-    x0 = run.x;
-    f0 = run.dxdt;
+    if (j / rate < t + h - on_step) {  // the next sample falls inside the coming step: keep its start
+      x0 = run.x;
+      f0 = run.dxdt;
+    }
     stepper.do_step(system, run.x, run.dxdt, t, h);
     ++run.steps;
   }
