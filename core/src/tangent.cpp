@@ -130,6 +130,19 @@ void Tangent::add_block(int rate, int state, const Eigen::Ref<const Eigen::Matri
       add(rate + static_cast<int>(i), state + static_cast<int>(j), block(i, j));
 }
 
+void Tangent::split(const Eigen::VectorXd& v, Eigen::VectorXd& d, Eigen::VectorXd& s) const {
+  d.resize(static_cast<Eigen::Index>(dense_unknowns_.size()));
+  s.resize(static_cast<Eigen::Index>(sparse_unknowns_.size()));
+  for (Eigen::Index i = 0; i < d.size(); ++i) d[i] = v[dense_unknowns_[static_cast<std::size_t>(i)]];
+  for (Eigen::Index i = 0; i < s.size(); ++i) s[i] = v[sparse_unknowns_[static_cast<std::size_t>(i)]];
+}
+
+void Tangent::join(const Eigen::VectorXd& d, const Eigen::VectorXd& s, Eigen::VectorXd& v) const {
+  v.resize(size());
+  for (Eigen::Index i = 0; i < d.size(); ++i) v[dense_unknowns_[static_cast<std::size_t>(i)]] = d[i];
+  for (Eigen::Index i = 0; i < s.size(); ++i) v[sparse_unknowns_[static_cast<std::size_t>(i)]] = s[i];
+}
+
 Eigen::MatrixXd Tangent::basis() const {
   Eigen::MatrixXd u(static_cast<Eigen::Index>(dense_unknowns_.size()), static_cast<Eigen::Index>(points_.size()));
   for (std::size_t c = 0; c < points_.size(); ++c) u.col(static_cast<Eigen::Index>(c)) = points_[c];
@@ -153,19 +166,16 @@ Sparse sparse(Eigen::Index rows, Eigen::Index cols, const std::vector<T>& entrie
 }  // namespace
 
 Eigen::VectorXd Tangent::multiply(const Eigen::VectorXd& dq) const {
-  const auto nd = static_cast<Eigen::Index>(dense_unknowns_.size());
   const auto ns = static_cast<Eigen::Index>(sparse_unknowns_.size());
   const auto m = static_cast<Eigen::Index>(points_.size());
-  Eigen::VectorXd qd(nd), qs(ns);
-  for (Eigen::Index i = 0; i < nd; ++i) qd[i] = dq[dense_unknowns_[static_cast<std::size_t>(i)]];
-  for (Eigen::Index i = 0; i < ns; ++i) qs[i] = dq[sparse_unknowns_[static_cast<std::size_t>(i)]];
+  Eigen::VectorXd qd, qs;
+  split(dq, qd, qs);
   const Eigen::MatrixXd u = basis();
   const Eigen::VectorXd y = u.transpose() * qd;
   const Eigen::VectorXd yd = dd_ * qd + u * (sparse(m, m, cuu_) * y + sparse(m, ns, cus_) * qs);
   const Eigen::VectorXd ys = sparse(ns, m, csu_) * y + sparse(ns, ns, ss_) * qs;
-  Eigen::VectorXd out(dq.size());
-  for (Eigen::Index i = 0; i < nd; ++i) out[dense_unknowns_[static_cast<std::size_t>(i)]] = yd[i];
-  for (Eigen::Index i = 0; i < ns; ++i) out[sparse_unknowns_[static_cast<std::size_t>(i)]] = ys[i];
+  Eigen::VectorXd out;
+  join(yd, ys, out);
   return out;
 }
 
@@ -194,9 +204,9 @@ bool Tangent::solve(const Eigen::VectorXd& b, Eigen::VectorXd& dq) const {
   const auto nd = static_cast<Eigen::Index>(dense_unknowns_.size());
   const auto ns = static_cast<Eigen::Index>(sparse_unknowns_.size());
   const auto m = static_cast<Eigen::Index>(points_.size());
-  Eigen::VectorXd bd(nd), bs(ns);
-  for (Eigen::Index i = 0; i < nd; ++i) bd[i] = b[dense_unknowns_[static_cast<std::size_t>(i)]];
-  for (Eigen::Index i = 0; i < ns; ++i) bs[i] = b[sparse_unknowns_[static_cast<std::size_t>(i)]];
+  Eigen::VectorXd bd, bs;
+  split(b, bd, bs);
+  const Eigen::MatrixXd u = nd > 0 ? basis() : Eigen::MatrixXd();  // (once: both halves below use it)
   // S first: X = J_SS^-1 [C_SU | b_S]
   Eigen::MatrixXd x_s = Eigen::MatrixXd::Zero(ns, m + 1);
   if (ns > 0) {
@@ -210,7 +220,6 @@ bool Tangent::solve(const Eigen::VectorXd& b, Eigen::VectorXd& dq) const {
   }
   Eigen::VectorXd dd = Eigen::VectorXd::Zero(nd);
   if (nd > 0) {
-    const Eigen::MatrixXd u = basis();
     // C_US X: the sparse unknowns' answer seen from the points
     Eigen::MatrixXd y = ns > 0 ? Eigen::MatrixXd(sparse(m, ns, cus_) * x_s) : Eigen::MatrixXd::Zero(m, m + 1);
     Eigen::MatrixXd c = -y.leftCols(m);
@@ -225,11 +234,9 @@ bool Tangent::solve(const Eigen::VectorXd& b, Eigen::VectorXd& dq) const {
   Eigen::VectorXd ds = Eigen::VectorXd::Zero(ns);
   if (ns > 0) {
     ds = x_s.col(m);
-    if (nd > 0) ds.noalias() -= x_s.leftCols(m) * (basis().transpose() * dd);
+    if (nd > 0) ds.noalias() -= x_s.leftCols(m) * (u.transpose() * dd);
   }
-  dq.resize(size());
-  for (Eigen::Index i = 0; i < nd; ++i) dq[dense_unknowns_[static_cast<std::size_t>(i)]] = dd[i];
-  for (Eigen::Index i = 0; i < ns; ++i) dq[sparse_unknowns_[static_cast<std::size_t>(i)]] = ds[i];
+  join(dd, ds, dq);
   return dq.allFinite();
 }
 

@@ -77,6 +77,9 @@ class Tangent {
   int local(int j) const { return local_[static_cast<std::size_t>(j)]; }
   bool in_dense(int j) const { return dense_[static_cast<std::size_t>(j)]; }
   Eigen::MatrixXd basis() const;
+  /// v (indexed by the unknowns) split into its D and S parts (local order), and joined back.
+  void split(const Eigen::VectorXd& v, Eigen::VectorXd& d, Eigen::VectorXd& s) const;
+  void join(const Eigen::VectorXd& d, const Eigen::VectorXd& s, Eigen::VectorXd& v) const;
 
   std::vector<int> state_index_, rate_index_;
   std::vector<int> unknown_, equation_;  ///< per state index: its unknown, the unknown whose equation it is (-1)
