@@ -2,6 +2,7 @@
 
 #include "builtin_parts.hpp"
 #include "trackdyn/core/model.hpp"
+#include "trackdyn/core/rhs.hpp"
 #include "trackdyn/core/substructure.hpp"
 
 namespace trackdyn::core {
@@ -62,5 +63,10 @@ void DynamicStiffness::add_force(const ModalPoint& p, std::complex<double> f, Ei
 ElementList builtin_elements() { return {make_railpads(), make_wheel_rail_contacts(), make_support_stacks()}; }
 
 SubstructureList builtin_substructures() { return {make_rails(), make_sleepers(), make_vehicle()}; }
+
+void WorkspaceSeries::record(const Model&, const Scenario&, double, const State&, const State&,
+                             const Workspace& ws) {
+  h5_.append(series_, (ws.*field_).data());
+}
 
 }  // namespace trackdyn::core

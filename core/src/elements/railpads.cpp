@@ -21,19 +21,6 @@ namespace {
 using Eigen::Map;
 using Eigen::MatrixXd;
 
-/// /rail/pad_force (per sleeper and rail): Workspace::pad_force as it is.
-class RailpadsOutput final : public PartOutput {
- public:
-  RailpadsOutput(const Model& m, H5Writer& h5) : h5_(h5), series_(h5.create_series("/rail/pad_force", {static_cast<hsize_t>(m.num_sleepers()), 2}, "N")) {}
-  void record(const Model&, const Scenario&, double, const State&, const State&, const Workspace& ws) override {
-    h5_.append(series_, ws.pad_force.data());
-  }
-
- private:
-  H5Writer& h5_;
-  int series_;
-};
-
 class Railpads final : public Element {
  public:
   std::string name() const override { return "railpad"; }
@@ -170,7 +157,9 @@ class Railpads final : public Element {
   bool in_structured_receptance() const override { return true; }
 
   PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
-    return std::make_unique<RailpadsOutput>(m, h5);
+    const auto n = static_cast<hsize_t>(m.num_sleepers());  // per sleeper and rail
+    return std::make_unique<WorkspaceSeries>(h5, "/rail/pad_force", std::vector<hsize_t>{n, 2}, "N",
+                                             &Workspace::pad_force);
   }
 
   std::vector<std::string> validate(const Model& m) const override {

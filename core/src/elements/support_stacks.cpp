@@ -15,19 +15,6 @@ namespace {
 using Eigen::Map;
 using Eigen::MatrixXd;
 
-/// /sleeper/ballast_force (per sleeper, all its bed points): Workspace::ballast_force as it is.
-class SupportStacksOutput final : public PartOutput {
- public:
-  SupportStacksOutput(const Model& m, H5Writer& h5) : h5_(h5), series_(h5.create_series("/sleeper/ballast_force", {static_cast<hsize_t>(m.num_sleepers())}, "N")) {}
-  void record(const Model&, const Scenario&, double, const State&, const State&, const Workspace& ws) override {
-    h5_.append(series_, ws.ballast_force.data());
-  }
-
- private:
-  H5Writer& h5_;
-  int series_;
-};
-
 class SupportStacks final : public Element {
  public:
   std::string name() const override { return "support stack"; }
@@ -158,7 +145,9 @@ class SupportStacks final : public Element {
   bool in_structured_receptance() const override { return true; }
 
   PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
-    return std::make_unique<SupportStacksOutput>(m, h5);
+    const auto n = static_cast<hsize_t>(m.num_sleepers());  // per sleeper
+    return std::make_unique<WorkspaceSeries>(h5, "/sleeper/ballast_force", std::vector<hsize_t>{n}, "N",
+                                             &Workspace::ballast_force);
   }
 
   std::vector<std::string> validate(const Model& m) const override {

@@ -22,19 +22,6 @@ namespace trackdyn::core {
 
 namespace {
 
-/// /contact/force (per wheelset and rail): Workspace::contact_force as it is.
-class WheelRailContactsOutput final : public PartOutput {
- public:
-  WheelRailContactsOutput(const Model& m, H5Writer& h5) : h5_(h5), series_(h5.create_series("/contact/force", {static_cast<hsize_t>(m.num_wheelsets()), 2}, "N")) {}
-  void record(const Model&, const Scenario&, double, const State&, const State&, const Workspace& ws) override {
-    h5_.append(series_, ws.contact_force.data());
-  }
-
- private:
-  H5Writer& h5_;
-  int series_;
-};
-
 class WheelRailContacts final : public Element {
  public:
   std::string name() const override { return "wheel-rail contact"; }
@@ -231,7 +218,9 @@ class WheelRailContacts final : public Element {
 
   PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
     if (m.num_wheelsets() == 0) return nullptr;
-    return std::make_unique<WheelRailContactsOutput>(m, h5);
+    const auto n = static_cast<hsize_t>(m.num_wheelsets());  // per wheelset and rail
+    return std::make_unique<WorkspaceSeries>(h5, "/contact/force", std::vector<hsize_t>{n, 2}, "N",
+                                             &Workspace::contact_force);
   }
 
   std::vector<std::string> validate(const Model& m) const override {

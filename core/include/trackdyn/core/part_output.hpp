@@ -5,13 +5,16 @@
 // as a whole (time, probes) and calls every part's output in turn.
 #include <Eigen/Core>
 #include <memory>
+#include <string>
+#include <vector>
+
+#include "trackdyn/core/h5_writer.hpp"
 
 namespace trackdyn::core {
 
 struct Model;
 struct Scenario;
 struct Workspace;
-class H5Writer;
 using State = Eigen::VectorXd;
 
 class PartOutput {
@@ -23,5 +26,21 @@ class PartOutput {
 };
 
 using PartOutputPtr = std::unique_ptr<PartOutput>;
+
+/// The output of one workspace buffer stored as it is at every sample (the pads', contacts' and bed forces): a
+/// series `path` of the given sample shape and units, one row of ws.*field per sample.
+class WorkspaceSeries final : public PartOutput {
+ public:
+  WorkspaceSeries(H5Writer& h5, const std::string& path, const std::vector<hsize_t>& shape, const std::string& units,
+                  Eigen::VectorXd Workspace::*field)
+      : h5_(h5), series_(h5.create_series(path, shape, units)), field_(field) {}
+  void record(const Model& m, const Scenario& s, double t, const State& x, const State& dxdt,
+              const Workspace& ws) override;
+
+ private:
+  H5Writer& h5_;
+  int series_;
+  Eigen::VectorXd Workspace::*field_;
+};
 
 }  // namespace trackdyn::core
