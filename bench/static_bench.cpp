@@ -77,6 +77,7 @@ int main(int argc, char** argv) {
     core::Tangent J(built.model);
     Eigen::VectorXd b = Eigen::VectorXd::Ones(J.size()), dq;
     double t_rhs = 1e30, t_asm = 1e30, t_solve = 1e30;
+    core::Tangent::SolveMethod used{};
     for (int k = 0; k < repeat; ++k) {
       auto t0 = Clock::now();
       rhs(fast.x, d, 0.0);
@@ -85,10 +86,11 @@ int main(int argc, char** argv) {
       core::assemble_tangent(built.model, built.scenario, ws, fast.x, 0.0, J);
       t_asm = std::min(t_asm, seconds_since(t0));
       t0 = Clock::now();
-      J.solve(b, dq);
+      J.solve(b, dq, &used);
       t_solve = std::min(t_solve, seconds_since(t0));
     }
-    std::printf("one iteration: rhs %.5f s  assemble %.5f s  solve %.5f s\n", t_rhs, t_asm, t_solve);
+    std::printf("one iteration: rhs %.5f s  assemble %.5f s  solve %.5f s (%s)\n", t_rhs, t_asm, t_solve,
+                used == core::Tangent::SolveMethod::kBlocks ? "block elimination" : "sparse LU");
   }
   std::printf("%s: %d states, %d Newton iterations, residual %.3g N of weight %.6g N\n", path.c_str(),
               built.model.layout.size(), fast.result.iterations, fast.result.residual, fast.result.weight);

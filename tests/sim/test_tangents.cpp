@@ -216,8 +216,15 @@ TEST_CASE("The Schur solve and the all-sparse solve of one tangent agree", "[ver
   Eigen::VectorXd rhs(schur.size());
   for (int j = 0; j < rhs.size(); ++j) rhs[j] = std::cos(1.3 * j);
   Eigen::VectorXd a, c;
-  REQUIRE(schur.solve(rhs, a));
-  REQUIRE(sparse.solve(rhs, c));
+  // Both by block elimination, with different blocks: the rails dense, B holds one block per sleeper and one for
+  // the vehicle; all sparse, each rail is one more block of B (its pads' own terms hold its rigid modes), and there
+  // is no Schur complement. The product J dq = b is the independent check of either.
+  core::Tangent::SolveMethod used_schur{}, used_sparse{};
+  REQUIRE(schur.solve(rhs, a, &used_schur));
+  REQUIRE(sparse.solve(rhs, c, &used_sparse));
+  CHECK(used_schur == core::Tangent::SolveMethod::kBlocks);
+  CHECK(used_sparse == core::Tangent::SolveMethod::kBlocks);
+  CHECK((sparse.multiply(c) - rhs).cwiseAbs().maxCoeff() <= 1e-8 * rhs.cwiseAbs().maxCoeff());
   CHECK((schur.multiply(a) - rhs).cwiseAbs().maxCoeff() <= 1e-8 * rhs.cwiseAbs().maxCoeff());
   CHECK((a - c).cwiseAbs().maxCoeff() <= 1e-8 * c.cwiseAbs().maxCoeff());
 }

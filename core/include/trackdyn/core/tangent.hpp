@@ -12,9 +12,15 @@
 // rails, whose every point spans all their modes) are the unknowns D; everything else (sleepers, nodes, vehicle)
 // is sparse, S. Outer products that touch D are kept in a basis of point vectors U (one column per distinct point:
 // the rail seats and the wheels), J_DD = J_DD,direct + U C_UU U^T, J_DS = U C_US, J_SD = C_SU U^T, so a pad adds a
-// handful of numbers and not a 252 x 252 block. solve() eliminates S with a sparse LU (COLAMD) and solves the
+// handful of numbers and not a 252 x 252 block. Likewise an outer product between two S points whose unknowns do
+// not overlap (a pad pair's two sleepers, a wheel and the sleepers under it) is kept in a basis W of S points:
+// J_SS = B + W G W^T, B the direct entries and the outer products within one body, so B is block-diagonal (one
+// block per sleeper with its nodes, one for the vehicle). solve() eliminates S block by block,
+//   J_SS^-1 = E − E W G (I + W^T E W G)^-1 W^T E,  E = B^-1 (dense LU per block),
+// so C_US J_SS^-1 C_SU is products of small blocks and one sparse LU of the order of the points, and then solves the
 // Schur complement onto the rail modes, J_DD − J_DS J_SS^-1 J_SD = J_DD,direct + U (C_UU − C_US J_SS^-1 C_SU) U^T,
-// densely.
+// densely. Where a block of B cannot be factored (a body that only its couplings hold) or the answer fails the
+// check J dq = b, the whole of J_SS is factored by one sparse LU (COLAMD) instead.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <string>
@@ -60,9 +66,11 @@ class Tangent {
   /// The whole J, densely (tests and messages).
   Eigen::MatrixXd dense() const;
 
+  /// How solve() found dq: the block elimination of S, or (where that does not apply) one sparse LU of J_SS.
+  enum class SolveMethod { kBlocks, kSparseLU };
   /// Solves J dq = b (both indexed by the unknowns). False when a factorization meets a zero pivot or dq is not
-  /// finite (a body or mode without support).
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& dq) const;
+  /// finite (a body or mode without support). *used (when given) says which method gave dq.
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& dq, SolveMethod* used = nullptr) const;
 
  private:
   struct Triplet {
@@ -77,6 +85,16 @@ class Tangent {
   int local(int j) const { return local_[static_cast<std::size_t>(j)]; }
   bool in_dense(int j) const { return dense_[static_cast<std::size_t>(j)]; }
   Eigen::MatrixXd basis() const;
+  /// The index in W of the S point with local entries start .. start + phi.size() − 1 (registered on first use).
+  int sparse_point(int start, const Eigen::VectorXd& phi);
+  /// The entries of J_SS: the direct ones and those of W G W^T.
+  std::vector<Triplet> all_ss() const;
+  /// J dq = b by block elimination of S (false where it does not apply: see above), and by one sparse LU of J_SS.
+  bool solve_blocks(const Eigen::VectorXd& b, Eigen::VectorXd& dq) const;
+  bool solve_sparse_lu(const Eigen::VectorXd& b, Eigen::VectorXd& dq) const;
+  /// The D part of the solve, given y = C_US J_SS^-1 [C_SU | b_S] (m x (m + 1)): dd.
+  bool solve_dense(const Eigen::VectorXd& bd, const Eigen::MatrixXd& y, const Eigen::MatrixXd& u,
+                   Eigen::VectorXd& dd) const;
   /// v (indexed by the unknowns) split into its D and S parts (local order), and joined back.
   void split(const Eigen::VectorXd& v, Eigen::VectorXd& d, Eigen::VectorXd& s) const;
   void join(const Eigen::VectorXd& d, const Eigen::VectorXd& s, Eigen::VectorXd& v) const;
@@ -91,6 +109,13 @@ class Tangent {
   std::vector<Eigen::VectorXd> points_;  ///< the columns of U, in D's local rows
   std::unordered_map<std::size_t, std::vector<int>> point_index_;
   std::vector<Triplet> cuu_, cus_, csu_, ss_;
+  struct SparsePoint {
+    int start;
+    Eigen::VectorXd phi;
+  };
+  std::vector<SparsePoint> spoints_;  ///< the columns of W, in S's local rows
+  std::unordered_map<std::size_t, std::vector<int>> spoint_index_;
+  std::vector<Triplet> gww_;  ///< G: (row point in W, column point in W, c)
 };
 
 }  // namespace trackdyn::core
