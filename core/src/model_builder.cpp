@@ -827,12 +827,61 @@ void place_probes(const Case& c, const Model& m, ModelInfo& info) {
   }
 }
 
-/// Displacement of bed point b of sleeper i in the state x of the track alone.
-double bed_z(const Model& m, const Model& track, const State& x, int i, std::size_t b) {
-  const SleeperSite& site = m.sleepers[static_cast<std::size_t>(i)];
-  const SleeperType& type = m.sleeper_types[site.type];
-  const auto q = x.segment(track.layout.sleeper_q() + site.q_offset, type.size());
-  return type.bed.row(static_cast<Eigen::Index>(b)).dot(q);
+/// The track alone (docs/model.md §2 "Voids": the self-weight state) on the model itself, no copy: for the
+/// life of this object m has no vehicle and the layout without its block; both are put back on destruction,
+/// also when the solve throws.
+class TrackAlone {
+ public:
+  explicit TrackAlone(Model& m) : m_(m), vehicle_(std::move(m.vehicle)), layout_(m.layout) {
+    m_.layout = StateLayout(layout_.n_rail(), layout_.n_sleeper(), layout_.n_nodes(), 0);
+  }
+  ~TrackAlone() {
+    m_.vehicle = std::move(vehicle_);
+    m_.layout = layout_;
+  }
+  TrackAlone(const TrackAlone&) = delete;
+  TrackAlone& operator=(const TrackAlone&) = delete;
+
+ private:
+  Model& m_;
+  std::shared_ptr<const vehicle::VehicleModel> vehicle_;
+  StateLayout layout_;
+};
+
+/// The static state of the track alone under its own weight, with the hanging sleepers' bed points open
+/// (open_hanging: gap 1 m, far away) or at their gaps, solved on m itself; returns every hanging sleeper's
+/// bed-point displacements in it (sag[i][b], empty for the others). m is as it was on return.
+std::vector<std::vector<double>> track_sags(const Voids& voids, const Scenario& scenario, Model& m,
+                                            bool open_hanging) {
+  const int ns = m.num_sleepers();
+  std::vector<std::vector<double>> sag(static_cast<std::size_t>(ns)), gaps(static_cast<std::size_t>(ns));
+  for (int i = 0; i < ns; ++i)
+    if (voids.hanging[i] && open_hanging)
+      for (auto& p : m.sleepers[i].bed) {
+        gaps[i].push_back(p.gap);
+        p.gap = 1.0;
+      }
+  struct RestoreGaps {  // the hanging sleepers' own gaps back, also when the solve throws
+    Model& m;
+    const std::vector<std::vector<double>>& gaps;
+    ~RestoreGaps() {
+      for (std::size_t i = 0; i < gaps.size(); ++i)
+        for (std::size_t b = 0; b < gaps[i].size(); ++b) m.sleepers[i].bed[b].gap = gaps[i][b];
+    }
+  } restore{m, gaps};
+  const TrackAlone track(m);
+  Workspace ws(m);
+  State x = State::Zero(m.layout.size());
+  solve_static(m, scenario, ws, x, 0.0);
+  for (int i = 0; i < ns; ++i) {
+    if (!voids.hanging[i]) continue;
+    const SleeperSite& site = m.sleepers[i];
+    const SleeperType& type = m.sleeper_types[site.type];
+    const auto q = x.segment(m.layout.sleeper_q() + site.q_offset, type.size());
+    for (std::size_t b = 0; b < site.bed.size(); ++b)
+      sag[i].push_back(type.bed.row(static_cast<Eigen::Index>(b)).dot(q));
+  }
+  return sag;
 }
 
 /// Every hanging sleeper's sag under the track's own weight with its support removed: a void given in the
@@ -842,19 +891,13 @@ double bed_z(const Model& m, const Model& track, const State& x, int i, std::siz
 bool hang_voids(const Voids& voids, const Scenario& scenario, Model& m, ModelInfo& info) {
   const int ns = m.num_sleepers();
   bool weightless_touch = false;
-  Model track = track_alone(m);
-  for (int i = 0; i < ns; ++i)
-    if (voids.hanging[i])
-      for (auto& p : track.sleepers[i].bed) p.gap = 1.0;  // far away: open
-  Workspace ws(track);
-  State x = State::Zero(track.layout.size());
-  solve_static(track, scenario, ws, x, 0.0);
+  const std::vector<std::vector<double>> sags = track_sags(voids, scenario, m, true);
   for (int i = 0; i < ns; ++i) {
     if (!voids.hanging[i]) continue;
     SleeperSite& site = m.sleepers[i];
     double mean = 0;
     for (std::size_t b = 0; b < site.bed.size(); ++b) {
-      const double sag = bed_z(m, track, x, i, b);
+      const double sag = sags[i][b];
       if (voids.reference[i] == GapReference::self_weight) site.bed[b].gap = voids.clearance[i] + sag;
       weightless_touch =
           weightless_touch || (voids.reference[i] == GapReference::weightless && sag >= voids.clearance[i]);
@@ -867,17 +910,13 @@ bool hang_voids(const Voids& voids, const Scenario& scenario, Model& m, ModelInf
 
 /// Weightless voids of which some closes under self-weight: their self-weight clearance from the track with its
 /// real gaps.
-void touching_void_gaps(const Voids& voids, const Scenario& scenario, const Model& m, ModelInfo& info) {
-  const Model track = track_alone(m);
-  Workspace ws(track);
-  State x = State::Zero(track.layout.size());
-  solve_static(track, scenario, ws, x, 0.0);
+void touching_void_gaps(const Voids& voids, const Scenario& scenario, Model& m, ModelInfo& info) {
+  const std::vector<std::vector<double>> sags = track_sags(voids, scenario, m, false);
   for (int i = 0; i < m.num_sleepers(); ++i) {
     if (!voids.hanging[i] || voids.reference[i] != GapReference::weightless) continue;
     const SleeperSite& site = m.sleepers[i];
     double mean = 0;
-    for (std::size_t b = 0; b < site.bed.size(); ++b)
-      mean += std::max(0.0, site.bed[b].gap - bed_z(m, track, x, i, b));
+    for (std::size_t b = 0; b < site.bed.size(); ++b) mean += std::max(0.0, site.bed[b].gap - sags[i][b]);
     info.gap_self_weight[i] = mean / static_cast<double>(site.bed.size());
   }
 }
