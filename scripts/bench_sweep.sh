@@ -13,9 +13,13 @@
 #   OUT=out/bench_sweep           work folder (case files, logs, results.txt)
 #   SUBSET_SPEEDS=2 SUBSET_USP=2  size of the jobs-1 / jobs-2 subset (2 x 2 = 4 cases)
 #   END=auto                      simulation.end of every case (e.g. "30 m" for a quick check of the script)
-#   STEP="100 us" RATE="1 kHz"    rk4 step and output rate of every case. 100 us is what the time-step study in
-#                                 BENCHMARKS.md chose (contact-force extremes within 0.06 % of the 50 us result at
-#                                 100 and 300 km/h; h rho = 1.87 < 2.5); 1 kHz keeps the 80 files near 0.4 GB.
+#   STEP="111.11111111111111 us"  rk4 step and output rate of every case. 1/9 ms is the largest step below the
+#   RATE="1 kHz"                  automatic step's 0.8 h_stable (115.6 us on these cases, set by the highest rail
+#                                 mode) that divides the 1 ms sample interval, so every sample and summary peak is a
+#                                 step end; its summary extremes are within 9.0e-4 of the static wheel load of a
+#                                 half-step run on seven of the 80 cases (BENCHMARKS.md 2026-12-21). "auto" (115 us)
+#                                 missed that on one (3.9e-3). Until 2026-12-21 the script fixed 100 us. 1 kHz keeps
+#                                 the 80 files near 0.4 GB.
 #   FULL=0 FULL_JOBS=$(nproc)     FULL=1 runs the 80 cases too (an hour or more of CPU: not on a shared machine)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,7 +28,7 @@ out=${OUT:-$root/out/bench_sweep}
 subset_speeds=${SUBSET_SPEEDS:-2}
 subset_usp=${SUBSET_USP:-2}
 end=${END:-auto}
-step=${STEP:-100 us}
+step=${STEP:-111.11111111111111 us}
 rate=${RATE:-1 kHz}
 full=${FULL:-0}
 full_jobs=${FULL_JOBS:-$(nproc)}
