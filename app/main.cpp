@@ -22,6 +22,7 @@
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/h5_writer.hpp"
+#include "trackdyn/core/labels.hpp"
 #include "trackdyn/core/model_builder.hpp"
 #include "trackdyn/core/receptance.hpp"
 #include "trackdyn/core/rhs.hpp"
@@ -424,10 +425,12 @@ int cmd_run(const CaseArgs& a) {
             << ", "
             << std::fixed << std::setprecision(2) << s.wall_seconds
             << " s)\n";
-  std::cout << "wheelset rail  static [kN]  max [kN]  min [kN]  overload  unload  no contact [ms]\n";
+  // Wheelsets by label (1 = leading), rails by name: position j is wheelset j / 2 + 1 on rail j % 2.
+  std::cout << "wheelset   rail  static [kN]  max [kN]  min [kN]  overload  unload  no contact [ms]\n";
   std::string outside;  // wheelsets that never entered the window: their extremes are missing (NaN)
   for (int j = 0; j < 2 * nw; ++j) {
-    std::cout << std::setw(8) << j / 2 + 1 << std::setw(5) << j % 2 << std::setw(13) << s.static_force[j] / 1e3
+    std::cout << std::setw(8) << j / 2 + 1 << std::setw(7) << core::rail_name(j % 2) << std::setw(13)
+              << s.static_force[j] / 1e3
               << std::setw(10) << s.max_force[j] / 1e3 << std::setw(10) << s.min_force[j] / 1e3 << std::setw(10)
               << ratio(s.max_force[j], s.static_force[j]) << std::setw(8) << ratio(s.min_force[j], s.static_force[j])
               << std::setw(16) << s.loss_of_contact[j] * 1e3 << "\n";

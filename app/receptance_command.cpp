@@ -13,6 +13,7 @@
 #include "trackdyn/core/case_reader.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/h5_writer.hpp"
+#include "trackdyn/core/labels.hpp"
 #include "trackdyn/core/model_builder.hpp"
 #include "trackdyn/core/receptance.hpp"
 #include "trackdyn/core/simulation.hpp"
@@ -65,11 +66,15 @@ std::vector<double> parse_frequencies(const std::string& text) {
   return f;
 }
 
+// Rails by name (docs/model.md §2 "Numbering"): 0 and 1 are array positions, not names; --rail took them before
+// issue 20, so they are an input error that says which name to write.
 int parse_rail(const std::string& text) {
   if (text == "both") return core::kBothRails;
-  if (text == "0") return 0;
-  if (text == "1") return 1;
-  throw InputError("--rail: expected 0 (left), 1 (right) or both, got \"" + text + "\"");
+  for (int r = 0; r < 2; ++r)
+    if (text == core::rail_name(r)) return r;
+  throw InputError("--rail: expected left, right or both, got \"" + text + "\"" +
+                   (text == "0" || text == "1" ? " (rails are named, not numbered: write left for 0, right for 1)"
+                                               : ""));
 }
 
 double phase_deg(std::complex<double> h) { return std::arg(h) * 180.0 / M_PI; }
@@ -87,7 +92,7 @@ int cmd_receptance(const Options& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const std::string excitation =
-      rail == core::kBothRails ? "both rails in phase" : "rail " + std::to_string(rail) + " alone";
+      rail == core::kBothRails ? "both rails in phase" : std::string(core::rail_name(rail)) + " rail alone";
   std::cout << "Point receptance of the linearised track at x = " << units::format_number(x) << " m ("
             << excitation << "), " << f.size() << " frequencies, " << std::fixed << std::setprecision(2)
             << seconds << " s\n"
@@ -117,7 +122,7 @@ int cmd_receptance(const Options& o) {
     w.set_attribute("/receptance", "x", x);
     w.set_attribute("/receptance", "x_units", "m");
     w.set_attribute("/receptance", "excitation", excitation);
-    w.set_attribute("/receptance", "rail", rail == core::kBothRails ? "both" : std::to_string(rail));
+    w.set_attribute("/receptance", "rail", rail == core::kBothRails ? "both" : core::rail_name(rail));
     w.set_attribute("/receptance", "open_bed_points", h.open_bed_points());
     w.set_attribute("/receptance", "residual_flexibility", b.model.rail.residual_flexibility);
     w.set_attribute("/receptance", "method",
@@ -156,8 +161,8 @@ Command add_receptance_command(CLI::App& program) {
   sub->add_option("--x", o->x_text, "the excitation point on the rail, with its unit (\"24.3 m\" or 24.3 m)")
       ->required()
       ->type_name("X");
-  sub->add_option("--rail", o->rail_text, "0 (left), 1 (right) or both (in phase)")
-      ->type_name("0|1|both")
+  sub->add_option("--rail", o->rail_text, "left, right or both (in phase)")
+      ->type_name("left|right|both")
       ->capture_default_str();
   sub->add_option("--f", o->f_text,
                   "frequencies from F0 to F1 in steps of DF, in Hz (units allowed, e.g. \"20:2 kHz:1\")")

@@ -38,6 +38,8 @@ ROWS = [
     ("size", "sleeper modes to 1 MHz", ["check", BASE, "--set", "sleeper.max_frequency=1 MHz"], 1),
     ("size", "10000 bed points per sleeper", ["check", BASE, "--set", "sleeper.bed_points=10000"], 1),
     ("range", "wheel flat longer than the wheel's diameter", ["check", "{tmp}/long_flat.toml"], 1),
+    ("label", "wheelset 0 (labels start at 1, the leading wheelset is 1)", ["check", "{tmp}/wheelset_zero.toml"], 1),
+    ("label", "a probe on rail 0 (rails are named left and right)", ["check", BASE, "--set", "probe.*.rail=0"], 1),
     ("sweep", "the same speed twice in a sweep list", ["sweep", "{tmp}/duplicate_sweep.toml", "-o", "{tmp}/dup"], 1),
     ("step", "rk4 step above the stability limit", ["check", BASE, "--set", "simulation.time_step=200 us", "--set", "simulation.output_rate=5 kHz"], 1),
     ("file", "a folder as the case file", ["check", "cases"], 1),
@@ -60,8 +62,10 @@ FILES = {
     "cycle_a.toml": 'include = ["cycle_b.toml"]\n',
     "cycle_b.toml": 'include = ["cycle_a.toml"]\n',
     "empty.toml": "",
-    "long_flat.toml": 'include = ["{root}/cases/transition.toml"]\n[[wheel_defect]]\nwheelset = 0\nshape = "flat"\n'
+    "long_flat.toml": 'include = ["{root}/cases/transition.toml"]\n[[wheel_defect]]\nwheelset = 1\nshape = "flat"\n'
                       'length = "2 m"\ndepth = "0.3 m"\n',
+    "wheelset_zero.toml": 'include = ["{root}/cases/transition.toml"]\n[[wheel_defect]]\nwheelset = 0\nshape = "flat"\n'
+                          'length = "50 mm"\ndepth = "0.3 mm"\n',
     "duplicate_sweep.toml": 'include = ["{root}/cases/transition.toml"]\n[sweep]\n'
                             '"simulation.speed" = ["100 km/h", "100.0 km/h"]\n',
 }

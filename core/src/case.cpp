@@ -1,4 +1,5 @@
 #include "trackdyn/core/case.hpp"
+#include "trackdyn/core/labels.hpp"
 
 namespace trackdyn::core {
 
@@ -31,9 +32,9 @@ const char* to_string(GapReference v) {
 const char* to_string(RailSelection v) {
   switch (v) {
     case RailSelection::left:
-      return "0";
+      return rail_name(0);
     case RailSelection::right:
-      return "1";
+      return rail_name(1);
     case RailSelection::both:
       return "both";
   }

@@ -854,9 +854,9 @@ struct CaseReader {
     t.finish();
   }
 
-  // Sleepers of a void: one number, a list, or "a..b" (1-based, docs/case-format.md).
+  // Sleepers of a void: one label, a list, or "a..b" (labels from 1, docs/model.md §2 "Numbering").
   std::vector<int> read_sleeper_set(Tab& t, const std::string& key, int ns) {
-    t.note(key, "sleeper numbers (1-based): an integer, a list, or \"a..b\"", "", "", true);
+    t.note(key, "sleeper labels (from 1): an integer, a list, or \"a..b\"", "", "1..number of sleepers", true);
     std::vector<int> out;
     const toml::node* n = t.node(key);
     if (n == nullptr) {
@@ -890,7 +890,7 @@ struct CaseReader {
       ok = false;
     }
     if (!ok) {
-      t.problem(key, "expected a sleeper number, a list of them or \"a..b\", got " + type_name(*n));
+      t.problem(key, "expected a sleeper label (from 1), a list of them or \"a..b\", got " + type_name(*n));
       return {};
     }
     if (out.empty()) t.problem(key, "expected at least one sleeper");
@@ -957,10 +957,7 @@ struct CaseReader {
       if (t.has("name") && p.name.empty()) t.problem("name", "expected a non-empty name");
       if (!p.name.empty() && !names.insert(p.name).second)
         t.problem("name", "duplicate probe name " + in_quotes(p.name));
-      const long long rail = t.integer("rail", 0);
-      if (rail != 0 && rail != 1)
-        t.problem("rail", "expected 0 (left) or 1 (right), got " + std::to_string(rail));
-      p.rail = rail == 1 ? 1 : 0;
+      p.rail = rails(t, "rail", false) == RailSelection::right ? 1 : 0;
       const int given = int(t.has("x")) + int(t.has("sleeper")) + int(t.has("bay"));
       if (given != 1)
         t.problem(given == 0 ? "x" : "sleeper", "give exactly one of x, sleeper or bay");
@@ -970,6 +967,8 @@ struct CaseReader {
           t.problem("x", "expected a point on the rail, in [0, " + short_number(length) +
                              "] m, got " + format_number(p.x));
       }
+      t.note("sleeper", "a sleeper label (from 1)", "", "1..number of sleepers");
+      t.note("bay", "a bay label (bay i lies between sleepers i and i + 1)", "", "1..number of sleepers - 1");
       if (t.has("sleeper")) {
         const long long s = t.integer("sleeper", 1);
         if (s < 1 || s > ns)
@@ -1182,29 +1181,35 @@ struct CaseReader {
     });
   }
 
-  RailSelection rails(Tab& t, const std::string& key) {
-    t.note(key, "0 (left), 1 (right) or \"both\"", "\"both\"");
+  // Rails are named "left" and "right", seen in the direction of travel (docs/model.md §2 "Numbering"). 0 and 1 are
+  // array positions only: these keys took them before issue 20, so an integer is an input error that says which
+  // name it stood for, never read beside the labels from 1 of the same table (a probe's sleeper = 1 is the first
+  // sleeper, rail = 1 was the second rail). The resolved case holds the name.
+  RailSelection rails(Tab& t, const std::string& key, bool allow_both) {
+    const std::string names = allow_both ? "\"left\", \"right\" or \"both\"" : "\"left\" or \"right\"";
+    const RailSelection def = allow_both ? RailSelection::both : RailSelection::left;
+    t.note(key, names, in_quotes(to_string(def)));
     const toml::node* n = t.node(key);
     if (n == nullptr) {
-      t.put_string(key, "both");
-      return RailSelection::both;
+      t.put_string(key, to_string(def));
+      return def;
     }
-    if (const auto* i = n->as_integer(); i && (i->get() == 0 || i->get() == 1)) {
-      t.out()->insert_or_assign(key, i->get());
-      return i->get() == 0 ? RailSelection::left : RailSelection::right;
-    }
-    if (const auto* s = n->as_string(); s && s->get() == "both") {
-      t.put_string(key, "both");
-      return RailSelection::both;
-    }
-    t.problem(key, "expected 0, 1 or \"both\", got " + value_text(*n));
-    return RailSelection::both;
+    if (const auto* s = n->as_string())
+      for (RailSelection e : {RailSelection::left, RailSelection::right, RailSelection::both})
+        if ((allow_both || e != RailSelection::both) && s->get() == to_string(e)) {
+          t.put_string(key, to_string(e));
+          return e;
+        }
+    t.problem(key, "expected " + names + ", got " + value_text(*n) +
+                       (n->is_integer() ? " (rails are named, not numbered: write \"left\" for 0, \"right\" for 1)"
+                                        : ""));
+    return def;
   }
 
   void read_irregularities(Tab& root) {
     root.each("irregularity", [&](Tab& t, std::size_t) {
       Irregularity g;
-      g.rails = rails(t, "rails");
+      g.rails = rails(t, "rails", true);
       g.shape = t.choice("shape", {IrregularityShape::cosine, IrregularityShape::profile},
                          IrregularityShape::cosine);
       if (g.shape == IrregularityShape::cosine) {
@@ -1227,13 +1232,17 @@ struct CaseReader {
   void read_wheel_defects(Tab& root, int nw) {
     root.each("wheel_defect", [&](Tab& t, std::size_t) {
       WheelDefect d;
-      const long long w = t.integer("wheelset", 0);
-      if (w < 0 || w >= nw)
-        t.problem("wheelset", "wheelset " + std::to_string(w) +
-                                  " does not exist (the train has 0.." + std::to_string(nw - 1) +
-                                  ", 0 = leading)");
-      d.wheelset = static_cast<int>(std::max<long long>(0, w));
-      d.wheel = rails(t, "wheel");
+      // A label, 1 = leading (docs/model.md §2 "Numbering"). Until issue 20 this key counted from 0: a 0 is an
+      // error, not a silent shift onto the leading wheelset.
+      t.note("wheelset", "a wheelset label (1 = leading)", "", "1..number of wheelsets");
+      const long long w = t.integer("wheelset", 1);
+      if (!t.reported("wheelset") && w < 1)
+        t.problem("wheelset", "wheelsets are numbered from 1 (the leading wheelset is 1), got " + std::to_string(w));
+      else if (!t.reported("wheelset") && w > nw)
+        t.problem("wheelset", "wheelset " + std::to_string(w) + " does not exist (the train has wheelsets 1.." +
+                                  std::to_string(nw) + ", 1 = leading)");
+      d.wheelset = static_cast<int>(std::clamp<long long>(w, 1, std::max(nw, 1))) - 1;  // position from 0
+      d.wheel = rails(t, "wheel", true);
       d.shape = t.choice("shape", {WheelDefectShape::flat, WheelDefectShape::profile},
                          WheelDefectShape::flat);
       if (d.shape == WheelDefectShape::flat) {

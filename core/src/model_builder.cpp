@@ -789,7 +789,8 @@ void build_wheel_defects(const Case& c, const ModelInfo& info, Model& m, Problem
     const WheelDefect& d = c.wheel_defects[i];
     const std::string table = "wheel_defect[" + std::to_string(i + 1) + "]";
     if (d.wheelset < 0 || d.wheelset >= nw) {
-      problem(table + ".wheelset", "expected 0.." + std::to_string(nw - 1));
+      problem(table + ".wheelset", "wheelset " + std::to_string(d.wheelset + 1) +
+                                       " does not exist (the train has wheelsets 1.." + std::to_string(nw) + ")");
       continue;
     }
     WheelsetExcitation& e = m.wheel_defects[d.wheelset];

@@ -81,7 +81,8 @@ PointReceptance::PointReceptance(const Model& m, const Scenario& scenario, doubl
     throw InputError(msg.str());
   }
   if (rail != kBothRails && rail != 0 && rail != 1)
-    throw InputError("receptance: rail = " + std::to_string(rail) + ": expected 0, 1 or both rails");
+    throw InputError("receptance: rail position " + std::to_string(rail) +
+                     ": expected 0 (left), 1 (right) or kBothRails");
   if (rail == 0) a_[1] = 0.0;
   if (rail == 1) a_[0] = 0.0;
   const int nr = m.rail.size();

@@ -101,7 +101,7 @@ class JacobianProduct {
   mutable int count_ = 1;  // f0
 };
 
-/// The block (a q/v pair counted as one body, e.g. "rail0") that holds most of |v|^2.
+/// The block (a q/v pair counted as one body, e.g. "left_rail") that holds most of |v|^2.
 std::string dominant_block(const StateLayout& layout, const Eigen::VectorXcd& v) {
   std::string best;
   double best_share = -1.0;
@@ -114,7 +114,7 @@ std::string dominant_block(const StateLayout& layout, const Eigen::VectorXcd& v)
     if (b.kind == BlockKind::kDisplacement) {
       const Block& p = blocks[static_cast<std::size_t>(b.partner)];
       share += v.segment(p.offset, p.size).squaredNorm();
-      name = name.substr(0, name.size() - 2);  // "rail0.q" -> "rail0"
+      name = name.substr(0, name.size() - 2);  // "left_rail.q" -> "left_rail"
     }
     if (share > best_share) {
       best_share = share;

@@ -7,8 +7,9 @@ namespace trackdyn::core {
 
 StateLayout::StateLayout(int n_rail, int n_sleeper, int n_nodes, int n_vehicle)
     : n_rail_(n_rail), n_sleeper_(n_sleeper), n_nodes_(n_nodes), n_vehicle_(n_vehicle) {
-  add_block("rail0", n_rail, BlockKind::kDisplacement, true);
-  add_block("rail1", n_rail, BlockKind::kDisplacement, true);
+  // The rails by name (docs/model.md §2 "Numbering"): the block names appear in messages.
+  add_block("left_rail", n_rail, BlockKind::kDisplacement, true);
+  add_block("right_rail", n_rail, BlockKind::kDisplacement, true);
   add_block("sleepers", n_sleeper, BlockKind::kDisplacement, true);
   add_block("support_nodes", n_nodes, BlockKind::kFirstOrder);
   add_block("vehicle", n_vehicle, BlockKind::kDisplacement);

@@ -14,6 +14,7 @@
 
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/h5_writer.hpp"
+#include "trackdyn/core/labels.hpp"
 #include "trackdyn/core/units.hpp"
 #include "trackdyn/core/version.hpp"
 
@@ -214,7 +215,7 @@ std::string summary_csv(const SummaryTable& t) {
     }
     for (std::size_t w = 0; w < nw; ++w)
       for (int r = 0; r < 2; ++r)
-        cell(csv_cell(header(c.name + ".w" + std::to_string(w + 1) + ".r" + std::to_string(r), c.units)));
+        cell(csv_cell(header(c.name + ".w" + std::to_string(w + 1) + "." + rail_name(r), c.units)));
   }
   out += '\n';
   for (std::size_t i = 0; i < t.rows; ++i) {
@@ -260,7 +261,9 @@ void write_sweep_summary(const std::string& dir, const std::string& case_path, c
         h5.write_strings(path, c.strings, "");
       } else if (c.per_wheel) {
         h5.write(path, c.values, {rows, nw, 2}, c.units);
-        h5.set_attribute(path, "axes", "case, wheelset (0 = leading), rail (0 = left, 1 = right)");
+        h5.set_attribute(path, "axes",
+                         "case, wheelset (position i holds wheelset i + 1; wheelset 1 is the leading one), rail "
+                         "(position 0 holds the left rail, 1 the right)");
       } else {
         h5.write(path, c.values, {rows}, c.units);
       }

@@ -159,7 +159,7 @@ def plots(out, table):
         for s, style in ((FIRST - 1, "C0"), (FIRST, "C3"), (FIRST + 1, "C2")):
             axs[0].plot(t, pad[:, s - 1, 0] / 1e3, style, lw=1, label=f"sleeper {s}")
             axs[1].plot(t, bal[:, s - 1] / 1e3, style, lw=1, label=f"sleeper {s}")
-        axs[0].set_ylabel("pad force, rail 0 [kN]")
+        axs[0].set_ylabel("pad force, left rail [kN]")
         axs[1].set_ylabel("ballast force [kN]")
         axs[1].set_xlabel("time [s]")
         axs[0].set_title("one unsupported sleeper (40), 110 km/h")

@@ -115,7 +115,7 @@ def run_all(runs, jobs=MAX_JOBS):
 
 
 def first_axle(path, rail=0):
-    """(position [m], force [N], static force [N], summary dict) of wheelset 0 on `rail`."""
+    """(position [m], force [N], static force [N], summary dict) of the leading wheelset on `rail` (0 = left)."""
     with trackdyn.open(path) as r:
         x, f = r.contact_force(wheelset=0, rail=rail)
         s = r.summary

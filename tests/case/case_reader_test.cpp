@@ -346,8 +346,8 @@ TEST_CASE("case: voids, probes and wheel defects are checked against the track",
              Contains("probe[1].x: expected a point on the rail, in [0, 6] m, got 6.5"));
   CHECK_THAT(read_error(base + "[[probe]]\nname = \"p\"\nbay = 10\n"),
              Contains("bay 10 does not exist (1..9)"));
-  CHECK_THAT(read_error(base + "[[wheel_defect]]\nwheelset = 1\nlength = 0.05\ndepth = 1e-4\n"),
-             Contains("wheel_defect[1].wheelset: wheelset 1 does not exist (the train has 0..0"));
+  CHECK_THAT(read_error(base + "[[wheel_defect]]\nwheelset = 2\nlength = 0.05\ndepth = 1e-4\n"),
+             Contains("wheel_defect[1].wheelset: wheelset 2 does not exist (the train has wheelsets 1..1"));
 }
 
 TEST_CASE("case: a missing table is reported against the case file", "[unit][case][input]") {

@@ -45,14 +45,14 @@ add_test(NAME cli_step_rule_check_and_run COMMAND sh -c
          "\"$0\" check \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' >/dev/null 2>&1; echo \"check $?\"; \"$0\" run \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' -o \"$2\" 2>&1; echo \"run $?\"; test -e \"$2\" && echo written || echo 'no file'"
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml ${CMAKE_CURRENT_BINARY_DIR}/step_rule.h5)
 set_tests_properties(cli_step_rule_check_and_run PROPERTIES PASS_REGULAR_EXPRESSION
-  "check 1\n.*simulation.time_step: rk4 step too large: 200 us is beyond rk4's stability region, set by the eigenvalue [-+0-9.e]+ [-+] [0-9.e+]+i 1/s \\(mostly in block rail[01]. nearest local estimate: the highest rail mode\\). use at most [0-9.]+ us\nrun 1\nno file")
+  "check 1\n.*simulation.time_step: rk4 step too large: 200 us is beyond rk4's stability region, set by the eigenvalue [-+0-9.e]+ [-+] [0-9.e+]+i 1/s \\(mostly in block (left|right)_rail. nearest local estimate: the highest rail mode\\). use at most [0-9.]+ us\nrun 1\nno file")
 # The same rule where the pad damping (a real eigenvalue) sets the limit, which the former estimate (highest rail
 # mode) missed: check and run both refuse 100 us on the ROSE-like pads and name the damper.
 add_test(NAME cli_step_rule_pad_damping COMMAND sh -c
          "out=$(\"$0\" check \"$1\" --set 'simulation.time_step=\"100 us\"' 2>&1); echo \"check $?\"; echo \"$out\" | tail -n 1; out=$(\"$0\" run \"$1\" --set 'simulation.time_step=\"100 us\"' -o \"$2\" 2>&1); echo \"run $?\"; echo \"$out\" | tail -n 1; test -e \"$2\" && echo written || echo 'no file'"
          ${td} ${PROJECT_SOURCE_DIR}/bench/cases/stab_pad_damping.toml ${CMAKE_CURRENT_BINARY_DIR}/step_rule_pad.h5)
 set_tests_properties(cli_step_rule_pad_damping PROPERTIES PASS_REGULAR_EXPRESSION
-  "check 1\n.*rk4 step too large: 100 us is beyond rk4's stability region, set by the eigenvalue -4[.0-9e+]+ [-+] 0i 1/s \\(mostly in block rail[01]. nearest local estimate: the railpad damper between rail and sleeper\\). use at most 55.[0-9]+ us\nrun 1\n.*rk4 step too large: 100 us.*use at most 55.[0-9]+ us\nno file")
+  "check 1\n.*rk4 step too large: 100 us is beyond rk4's stability region, set by the eigenvalue -4[.0-9e+]+ [-+] 0i 1/s \\(mostly in block (left|right)_rail. nearest local estimate: the railpad damper between rail and sleeper\\). use at most 55.[0-9]+ us\nrun 1\n.*rk4 step too large: 100 us.*use at most 55.[0-9]+ us\nno file")
 # A bare number for a dimensional key is an input error naming the key and an example with a unit.
 add_test(NAME cli_bare_number_exit_1 COMMAND sh -c
          "\"$0\" check \"$1\" --set simulation.speed=100 2>&1; echo \"exit status $?\""
@@ -116,8 +116,8 @@ add_test(NAME cli_check_auto_step COMMAND sh -c
 set_tests_properties(cli_check_auto_step PROPERTIES PASS_REGULAR_EXPRESSION
   "^Step: [0-9.]+ us, auto = min\\(0.8 h_stable, h_acc\\), set by (stability: 0.8 x the limit set by the [a-z ]+|accuracy: 20 steps per period of the [^;]+); 0.8 h_stable = [0-9.]+ us, h_acc = [0-9.]+ us \\(20 steps per period of contact resonance \\(wheelset 1\\) [0-9.]+ Hz\\)\nStep: 10 us, fixed \\(simulation.time_step\\); ")
 # sweep --set (its conflict rule and case_hash), sweep --list, sweep --quiet; run's progress and "writing" lines;
-# the JSON outputs.
-foreach(t sweep_set run_progress json_output auto_step)
+# the JSON outputs; labels and rail names (labels.sh).
+foreach(t sweep_set run_progress json_output auto_step labels)
   add_test(NAME cli_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${td} ${PROJECT_SOURCE_DIR})
 endforeach()
 # docs/cli.md has a section for every command and names every option the program's --help lists.

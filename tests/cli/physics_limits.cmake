@@ -44,11 +44,11 @@ add_test(NAME cli_window_run COMMAND sh -c
          "\"$0\" run \"$1\" --set \"simulation.end=29.5 m\" -o \"$2\" 2>\"$2.err\" && cat \"$2.err\" && /usr/bin/python3 \"$3\" \"$2\""
          ${td} ${transition} ${CMAKE_CURRENT_BINARY_DIR}/window_missing.h5 ${CMAKE_CURRENT_SOURCE_DIR}/check_window.py)
 set_tests_properties(cli_window_run PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
-  "       1    1 +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n       2    0 +[0-9.]+ +nan +nan +nan +nan +nan\n.*warning: wheelset\\(s\\) 2, 3, 4 never entered the summary window \\[29, 29.5\\] m.*check_window: ok, missing wheelsets \\[2, 3, 4\\]")
+  "       1  right +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n       2   left +[0-9.]+ +nan +nan +nan +nan +nan\n.*warning: wheelset\\(s\\) 2, 3, 4 never entered the summary window \\[29, 29.5\\] m.*check_window: ok, missing wheelsets \\[2, 3, 4\\]")
 
 # A wheel flat that does not fit on its wheel is an input error naming the key.
 add_test(NAME cli_wheel_flat_too_long COMMAND sh -c
-         "\"$0\" check \"$1\" --set \"wheel_defect=[{wheelset = 0, length = \\\"2 m\\\", depth = \\\"0.3 mm\\\"}]\" 2>&1; echo \"exit status $?\""
+         "\"$0\" check \"$1\" --set \"wheel_defect=[{wheelset = 1, length = \\\"2 m\\\", depth = \\\"0.3 mm\\\"}]\" 2>&1; echo \"exit status $?\""
          ${td} ${transition})
 set_tests_properties(cli_wheel_flat_too_long PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
   "wheel_defect\\[1\\]\\.length: expected in \\(0, 0.92\\) m \\(the diameter 2 R, a sharp flat is a chord of a wheel of radius R = 0.46 m\\), got 2 m.*exit status 1\n")

@@ -20,6 +20,8 @@ trackdyn_add_test(test_static_analysis SOURCES test_static_analysis.cpp LIBS tra
 trackdyn_add_test(test_integrators SOURCES test_integrators.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_hermite_sampling SOURCES test_hermite_sampling.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_receptance SOURCES test_receptance.cpp LIBS trackdyn_core TIERS fast verification)
+# One numbering (issue 20): a wheel flat given by wheelset label and rail name hits that wheel in the run.
+trackdyn_add_test(test_labels SOURCES test_labels.cpp LIBS trackdyn_core TIERS fast verification)
 trackdyn_add_test(test_rhs_alloc SOURCES test_rhs_alloc.cpp LIBS trackdyn_core)
 trackdyn_add_test(test_bad_runs SOURCES test_bad_runs.cpp LIBS trackdyn_core)
 # The rk4 step limit: the region's known points, prediction against measurement (bench/cases, the criterion of

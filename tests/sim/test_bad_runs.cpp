@@ -146,7 +146,7 @@ TEST_CASE("bad runs: a state that turns non-finite stops the run with exit-2 sem
   }
   INFO(message);
   CHECK(message.find("the state turned non-finite") != std::string::npos);
-  CHECK(block.rfind("rail", 0) == 0);  // the growing modes are the rail's
+  CHECK((block.rfind("left_rail.", 0) == 0 || block.rfind("right_rail.", 0) == 0));  // the growing modes are a rail's
   CHECK_FALSE(fs::exists(out));  // only a complete run takes the final path
   CHECK(file_status(out.string() + ".part") == "partial");
 }

@@ -47,7 +47,7 @@ std::string dip_case(double speed, bool flat = false) {
     << "[vehicle]\ntype = \"wheelset\"\nwheelset = { mass = \"" << kMass << " kg\", radius = \""
     << (flat ? kFlatRadius : 0.46) << " m\", load = \"" << kLoad << " N\" }\n";
   if (flat)
-    s << "[[wheel_defect]]\nwheelset = 0\nwheel = \"both\"\nshape = \"flat\"\nrounded = true\nlength = \"" << kLength
+    s << "[[wheel_defect]]\nwheelset = 1\nwheel = \"both\"\nshape = \"flat\"\nrounded = true\nlength = \"" << kLength
       << " m\"\ndepth = \"" << kDepth << " m\"\nangle = \"" << (kDipStart - 3.0) / kFlatRadius << " rad\"\n";
   else
     s << "[[irregularity]]\nrails = \"both\"\nshape = \"cosine\"\nx = \"" << kDipStart << " m\"\nlength = \"" << kLength

@@ -69,13 +69,13 @@ usp = { stiffness = "100 kN/mm", damping = "10 kNs/m" }
 sleepers = "12..13"
 gap = "1 mm"
 [[irregularity]]
-rails = 0
+rails = "left"
 shape = "cosine"
 x = "14 m"
 length = "0.4 m"
 depth = "0.5 mm"
 [[wheel_defect]]
-wheelset = 1
+wheelset = 2
 wheel = "both"
 shape = "flat"
 length = "50 mm"

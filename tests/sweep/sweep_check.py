@@ -56,10 +56,10 @@ def check_singles(sweep_dir, single_dir, n):
                     fail(f"row {i} {name}: sweep h5 {h5[name][i]} != single run {ref}")
                 nw = ref.shape[0]
                 for w in range(nw):
-                    for r in range(2):
-                        cell = csv[f"{name}.w{w + 1}.r{r}"][i]
+                    for r, rail in enumerate(("left", "right")):  # CSV: wheelset label w + 1, rail by name
+                        cell = csv[f"{name}.w{w + 1}.{rail}"][i]
                         if not bitwise_equal(cell, ref[w, r]):
-                            fail(f"row {i} {name}.w{w + 1}.r{r}: csv {cell!r} != single run {ref[w, r]!r}")
+                            fail(f"row {i} {name}.w{w + 1}.{rail}: csv {cell!r} != single run {ref[w, r]!r}")
                 compared += ref.size
             for name in SCALARS:
                 ref = f["/summary/" + name][()]

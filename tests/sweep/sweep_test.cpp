@@ -136,7 +136,8 @@ TEST_CASE("grid_column: quantities in SI with one SI unit, else text", "[unit]")
   CHECK(words.text[1] == "rigid");
 }
 
-TEST_CASE("summary_csv: header with units, per-wheel columns flattened, NaN empty, text quoted", "[unit]") {
+TEST_CASE("summary_csv: header with units, per-wheel columns flattened (wheelset label, rail name), NaN empty, text quoted",
+          "[unit]") {
   SummaryTable t;
   t.rows = 2;
   t.wheelsets = 1;
@@ -155,7 +156,7 @@ TEST_CASE("summary_csv: header with units, per-wheel columns flattened, NaN empt
   w.values = {1.0 / 3.0, 2};
   t.columns = {name, f, w};
   CHECK(summary_csv(t) ==
-        "name,max_force.w1.r0 [N],max_force.w1.r1 [N],wall_time [s]\n"
+        "name,max_force.w1.left [N],max_force.w1.right [N],wall_time [s]\n"
         "a,0.1,2e+05,0.3333333333333333\n"
         "\"b,\"\"c\"\"\",,-3.5,2\n");
   // Shortest round-trip digits: a cell read back is the same double.

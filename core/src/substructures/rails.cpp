@@ -1,4 +1,4 @@
-// The two rails: one free-free Timoshenko beam each, in mass-normalised modes (blocks rail0.q/v, rail1.q/v):
+// The two rails: one free-free Timoshenko beam each, in mass-normalised modes (blocks left_rail.q/v, right_rail.q/v):
 //   q' = v,  v' = f − 2 ζ_n ω_n v − ω_n² q  (docs/model.md §3 "Modal equations"), f = g∫ρA w_n dx + Σ w_n(x_j) F_j.
 #include "../builtin_parts.hpp"
 

@@ -18,7 +18,7 @@ enum class DampingKind { constant, pinned_pinned };
 enum class SleeperModel { beam, rigid };
 enum class SupportKind { uniform, rail_seats };
 enum class GapReference { self_weight, weightless };
-enum class RailSelection { left, right, both };  ///< 0, 1 or "both"
+enum class RailSelection { left, right, both };  ///< "left" (position 0), "right" (1) or "both"
 enum class IrregularityShape { cosine, profile };
 enum class WheelDefectShape { flat, profile };
 enum class VehicleType { wheelset, bogie, car, bodies };
@@ -174,7 +174,7 @@ struct Void {
 
 struct Probe {
   std::string name;  ///< unique, non-empty
-  int rail = 0;      ///< 0 left, 1 right
+  int rail = 0;      ///< position: 0 left, 1 right (the case says "left" / "right")
   double x = 0.0;    ///< [m], in [0, rail length] (from x, sleeper = i or bay = i)
 };
 
@@ -273,7 +273,7 @@ struct Irregularity {
 };
 
 struct WheelDefect {
-  int wheelset = 0;  ///< 0 = leading, < number of wheelsets of the train
+  int wheelset = 0;  ///< position from 0 = leading (the case key is the label, position + 1)
   RailSelection wheel = RailSelection::both;
   WheelDefectShape shape = WheelDefectShape::flat;
   double length = 0.0;  ///< flat [m], > 0

@@ -49,7 +49,7 @@ double rk4_stable_step(std::complex<double> lambda);
 struct RitzValue {
   std::complex<double> lambda;  ///< [1/s]
   double h_stable = 0;          ///< rk4_stable_step(lambda) [s]
-  std::string block;            ///< the state block (rail0, sleepers, ...) holding most of its Ritz vector
+  std::string block;            ///< the state block (left_rail, sleepers, ...) holding most of its Ritz vector
 };
 
 /// A local estimate: a substructure's highest mode or an element's stiffest rate, for naming what sets the limit.

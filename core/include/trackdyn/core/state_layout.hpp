@@ -20,7 +20,7 @@ enum class BlockKind {
 };
 
 struct Block {
-  std::string name;  ///< e.g. "rail0.q"
+  std::string name;  ///< e.g. "left_rail.q"
   int offset = 0;
   int size = 0;
   BlockKind kind = BlockKind::kFirstOrder;
