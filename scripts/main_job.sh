@@ -10,13 +10,16 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 out=${OUT_DIR:-$root/out}
 "$root/scripts/build.sh"
+# The Python package (python/) into the repository's .venv, which the plots below run with.
+"$root/scripts/install_python.sh"
+py=$root/.venv/bin/python
 mkdir -p "$out"
 # The full table goes to a file (piping into head would end trackdyn with SIGPIPE under pipefail).
 "$build/app/trackdyn" modes "$root/cases/transition.toml" > "$out/transition_modes.txt"
 sed -n '1,12p' "$out/transition_modes.txt"
 echo "  ... (all modes in $out/transition_modes.txt)"
 "$build/app/trackdyn" run "$root/cases/transition.toml" -o "$out/transition.h5"
-/usr/bin/python3 "$root/scripts/plot_run.py" "$out/transition.h5" "$out/transition_contact_force.png"
+"$py" "$root/scripts/plot_run.py" "$out/transition.h5" "$out/transition_contact_force.png"
 # The sweep is resumable: a rerun reuses every case whose file is complete and unchanged.
 "$build/app/trackdyn" sweep "$root/cases/transition_sweep.toml" -o "$out/transition_sweep"
-/usr/bin/python3 "$root/scripts/plot_sweep.py" "$out/transition_sweep/summary.h5" "$out/transition_sweep_overload_unload.png"
+"$py" "$root/scripts/plot_sweep.py" "$out/transition_sweep/summary.h5" "$out/transition_sweep_overload_unload.png"

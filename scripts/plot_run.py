@@ -1,14 +1,13 @@
 #!/usr/bin/env python3
-"""Plots the first wheelset's contact force against position from a trackdyn run (HDF5) into a PNG.
+"""Plots the leading wheelset's contact force against position from a trackdyn run (HDF5) into a PNG, with the
+track's section boundaries and void sleepers marked. Run it with the repository's venv (scripts/install_python.sh):
 
-usage: plot_run.py RESULT.h5 OUT.png
+usage: .venv/bin/python scripts/plot_run.py RESULT.h5 OUT.png
 """
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import trackdyn  # noqa: E402
-from trackdyn import plot  # noqa: E402
+import trackdyn
 
 
 def main(argv):
@@ -17,7 +16,7 @@ def main(argv):
         return 1
     with trackdyn.open(argv[1]) as result:
         title = result.attrs.get("title", os.path.basename(argv[1]))
-        plot.contact_force(result, wheelsets=(0,), rails=(0, 1), path=argv[2], title=title)
+        trackdyn.plot.contact_force(result, wheelsets=(1,), rails=("left", "right"), path=argv[2], title=title)
     print(f"wrote {argv[2]}")
     return 0
 

@@ -1,17 +1,15 @@
 #!/usr/bin/env python3
 """Plots overload and unload against speed, one line per design and USP stiffness (or other sweep parameter),
-from a `trackdyn sweep` summary (summary.h5 or summary.csv) into a PNG, and prints the table.
+from a `trackdyn sweep` summary (summary.h5 or summary.csv) into a PNG, and prints the table. Run it with the
+repository's venv (scripts/install_python.sh):
 
-usage: plot_sweep.py SUMMARY OUT.png
+usage: .venv/bin/python scripts/plot_sweep.py SUMMARY OUT.png
 """
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import trackdyn  # noqa: E402
-from trackdyn import plot  # noqa: E402
+import trackdyn
 
 
 def main(argv):
@@ -19,7 +17,7 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         return 1
     table = trackdyn.read_summary_table(argv[1])
-    plot.ratios_by_design(table, path=argv[2], title=f"{argv[1]}: {table.n_rows} cases")
+    trackdyn.plot.ratios_by_design(table, path=argv[2], title=f"{argv[1]}: {table.n_rows} cases")
     print(f"{'case':60s} {'overload':>9s} {'unload':>7s}  status")
     for i in range(table.n_rows):
         over = np.nanmax(np.asarray(table["overload"][i], dtype=float))

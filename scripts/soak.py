@@ -31,9 +31,9 @@ import time
 import h5py
 import numpy as np
 
+from trackdyn.table import read_summary_table
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from trackdyn.table import read_summary_table  # noqa: E402
 
 # Provenance: differs between two runs of one case by design. The sweep adds its child's wall time; run files carry
 # no clock time or host (checked: the comparison below fails on any other difference).

@@ -5,4 +5,6 @@
 #   (default program: ${BUILD_DIR:-build}/app/trackdyn). A few minutes on 2 cores.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-exec /usr/bin/python3 "$root/scripts/soak.py" --trackdyn "${BUILD_DIR:-$root/build}/app/trackdyn" "$@"
+# The package that soak.py reads the summaries with, in the repository's .venv.
+bash "$root/scripts/install_python.sh"
+exec "$root/.venv/bin/python" "$root/scripts/soak.py" --trackdyn "${BUILD_DIR:-$root/build}/app/trackdyn" "$@"

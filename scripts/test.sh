@@ -42,6 +42,8 @@ run_script() {
 }
 
 BUILD_DIR=$build "$root/scripts/build.sh"
+# The Python package into .venv (ctest's fixture python_install does it again, for a ctest run on its own).
+"$root/scripts/install_python.sh"
 run_tiers "$build" '^(fast|verification)$'
 ((slow)) || exit 0
 

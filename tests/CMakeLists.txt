@@ -69,6 +69,14 @@ function(trackdyn_add_test name)
   endif()
 endfunction()
 
+# The Python package (python/) installed into the repository's .venv by scripts/install_python.sh, once per ctest
+# run, before any test that requires the fixture trackdyn_python (those run TRACKDYN_PYTHON, the venv's interpreter:
+# it imports the package as installed, with Debian's numpy, h5py, matplotlib, xarray and pandas).
+set(TRACKDYN_PYTHON ${PROJECT_SOURCE_DIR}/.venv/bin/python)
+add_test(NAME python_install COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/install_python.sh)
+set_tests_properties(python_install PROPERTIES FIXTURES_SETUP trackdyn_python)
+trackdyn_label(fast python_install)
+
 # One folder per area, mirroring the source tree; every one is required.
 foreach(area base modes contact vehicle case h5 sim sweep cli robust python notebooks studies docs)
   add_subdirectory(${area})

@@ -138,7 +138,7 @@ def plots(out, table):
         if not path.exists():
             continue
         with sc.trackdyn.open(path) as r:
-            x, f = r.contact_force(wheelset=0, rail=0)
+            x, f = r.contact_force(wheelset=1, rail="left")
         ax.plot(sleeper_number(x), f / 1e3, style, lw=1, label=f"n = {n}, {v} km/h")
     ax.axvspan(FIRST - 0.5, FIRST + 5.5, color="0.9", label="unsupported (n = 6)")
     ax.set_xlabel("sleeper number under the leading wheelset")

@@ -116,7 +116,7 @@ def plots(out, table):
             if not path.exists():
                 continue
             with sc.trackdyn.open(path) as r:
-                x, f = r.contact_force(wheelset=0, rail=0)
+                x, f = r.contact_force(wheelset=1, rail="left")
             ax.plot(x + PAPER_SHIFT, f / 1e3, style, lw=0.8, label=f"{'well supported' if gap == 0 else f'{gap} mm voids'}")
         for xt in TRANSITIONS:
             ax.axvline(xt + PAPER_SHIFT, color="0.5", ls=":")

@@ -18,4 +18,6 @@ if [[ ! -x "${TRACKDYN}" ]]; then
   exit 1
 fi
 cd "${root}"
-exec /usr/bin/python3 "${here}/${name}.py" --out "${root}/out/studies/${name}" "$@"
+# The drivers read the runs through the package (python/), installed into the repository's .venv.
+bash "${root}/scripts/install_python.sh"
+exec "${root}/.venv/bin/python" "${here}/${name}.py" --out "${root}/out/studies/${name}" "$@"

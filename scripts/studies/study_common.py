@@ -12,10 +12,10 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
+import trackdyn  # the package (python/), as scripts/install_python.sh installs it into .venv
+from trackdyn.labels import rail_position, wheelset_position
 
-import trackdyn  # noqa: E402  (the reader lives in scripts/trackdyn)
+ROOT = Path(__file__).resolve().parents[2]
 
 MAX_JOBS = 2  # the issue's limit: at most two runs at a time on the shared 2-core machine
 
@@ -114,16 +114,17 @@ def run_all(runs, jobs=MAX_JOBS):
     return set(failed)
 
 
-def first_axle(path, rail=0):
-    """(position [m], force [N], static force [N], summary dict) of wheelset 0 on `rail`."""
+def first_axle(path, rail="left"):
+    """(position [m], force [N], static force [N], summary dict) of wheelset 1 (the leading one) on `rail`."""
     with trackdyn.open(path) as r:
-        x, f = r.contact_force(wheelset=0, rail=rail)
+        x, f = r.contact_force(wheelset=1, rail=rail)
         s = r.summary
-    static = float(s["static_force"][0][rail]) if "static_force" in s else float("nan")
+    j = rail_position(rail)
+    static = float(s["static_force"][0][j]) if "static_force" in s else float("nan")
     return x, f, static, s
 
 
-def summary_value(summary, name, wheelset=0, rail=0):
-    """A per-wheelset-and-rail summary entry (nw x 2) for one wheel."""
+def summary_value(summary, name, wheelset=1, rail="left"):
+    """A per-wheelset-and-rail summary entry (nw x 2) for one wheel: wheelset label (1 = leading), rail name."""
     v = summary[name]
-    return float(v[wheelset][rail])
+    return float(v[wheelset_position(wheelset, len(v))][rail_position(rail)])

@@ -212,7 +212,7 @@ def plots(out, static, dyn, rows, failed):
     run = next((r for v, r in zip(SPEEDS, dyn) if v == 200 and r.name not in failed), None)
     if run is not None:
         with sc.trackdyn.open(run.output) as r:
-            x, fc = r.contact_force(wheelset=0, rail=0)
+            x, fc = r.contact_force(wheelset=1, rail="left")
             t = r.time
             pad, _ = r.get("/rail/pad_force")
             bal, _ = r.get("/sleeper/ballast_force")

@@ -10,6 +10,7 @@ trackdyn_label(fast docs_no_spec_refs)
 add_test(NAME docs_tutorial
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tutorial_test.py ${PROJECT_SOURCE_DIR}/docs/tutorial.md
                  $<TARGET_FILE:trackdyn> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tutorial)
+set_tests_properties(docs_tutorial PROPERTIES FIXTURES_REQUIRED trackdyn_python)
 trackdyn_label(verification docs_tutorial)
 
 # README.md's and docs/'s relative links and anchors resolve; the README's figures are small PNGs.

@@ -1,12 +1,72 @@
-"""Fixtures: small run files and sweep tables written with h5py in the layout of docs/outputs.md.
+"""Fixtures: files the solver wrote (``run_file``, ``sweep_dir``: tests/python/small.toml and a 2 x 2 sweep of it with
+a no-USP design, run once per session with the trackdyn binary that ctest names in TRACKDYN), and small synthetic
+files written with h5py for what a real file cannot show (an older layout, a partial run, infinite extremes).
 
-The values are closed-form functions of the indices, so the tests compare what the reader returns against the
-formula, not against the reader.
+The synthetic values are closed-form functions of the indices, so those tests compare what the reader returns
+against the formula, not against the reader.
 """
+
+import os
+import pathlib
+import subprocess
 
 import numpy as np
 import h5py
 import pytest
+
+HERE = pathlib.Path(__file__).resolve().parent
+SMALL_CASE = HERE / "small.toml"
+# The sweep of small.toml read by the sweep tests: its grid and design (2 x 2 + 2 cases).
+SWEEP_CASE = f"""include = ["{SMALL_CASE}"]
+[sweep]
+"simulation.speed" = ["80 km/h", "120 km/h"]
+"section.slab.usp.stiffness" = ["50 kN/mm", "200 kN/mm"]
+[[sweep.variant]]
+name = "no-usp"
+set = {{ "section.slab.usp" = "none" }}
+"""
+
+
+def _trackdyn():
+    exe = os.environ.get("TRACKDYN")
+    if not exe or not os.access(exe, os.X_OK):
+        pytest.fail("TRACKDYN must name the built trackdyn binary (ctest sets it: tests/python/CMakeLists.txt)")
+    return exe
+
+
+def _run(*args):
+    done = subprocess.run([_trackdyn(), *map(str, args)], capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.fail(f"trackdyn {' '.join(map(str, args))}: exit {done.returncode}\n{done.stderr}")
+    return done
+
+
+@pytest.fixture(scope="session")
+def run_file(tmp_path_factory):
+    """tests/python/small.toml run by the solver: a bogie (wheelsets 1, 2) over sleepers 1..22 in sections
+    "ballast" (1..12) and "slab" (13..22), sleepers 10 and 11 over a 1 mm void."""
+    path = tmp_path_factory.mktemp("run") / "small.h5"
+    _run("run", SMALL_CASE, "-o", path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def receptance_file(tmp_path_factory):
+    """The receptance of small.toml over sleeper 6 (x = 0.3 m + 5 x 0.6 m) at 50, 100, ..., 300 Hz, as
+    ``trackdyn receptance -o`` writes it."""
+    path = tmp_path_factory.mktemp("receptance") / "receptance.h5"
+    _run("receptance", SMALL_CASE, "--x", "3.3 m", "--f", "50:300:50", "-o", path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def sweep_dir(tmp_path_factory):
+    work = tmp_path_factory.mktemp("sweep")
+    case = work / "sweep.toml"
+    case.write_text(SWEEP_CASE)
+    _run("sweep", case, "-o", work / "out")
+    return work / "out"
+
 
 NT, NW, NS = 240, 4, 12
 RATE = 1e4          # output rate [Hz]
@@ -72,7 +132,7 @@ def write_run(path, status="complete", static_analysis=False, with_offsets=True)
 
 
 @pytest.fixture
-def run_file(tmp_path):
+def synthetic_run(tmp_path):
     return write_run(tmp_path / "run.h5")
 
 

@@ -4,7 +4,7 @@ import numpy as np
 
 import trackdyn
 import trackdyn.plot as tplot
-from conftest import NT, sweep_rows
+from conftest import sweep_rows
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 # kN conversion and km/h conversion are single multiplications: one rounding, relative 1e-15.
@@ -21,14 +21,21 @@ def _is_png(path):
 def test_contact_force_plot(run_file, tmp_path):
     out = tmp_path / "force.png"
     with trackdyn.open(run_file) as r:
-        fig = tplot.contact_force(r, wheelsets=(0, 1), rails=(0, 1), path=out)
-        _, f01 = r.contact_force(0, 1)
+        fig = tplot.contact_force(r, wheelsets=(1, 2), rails=("left", "right"), path=out)
+        _, f12 = r.contact_force(1, "right")
+        nt = len(r.time)
+        track = r.track
     assert _is_png(out)
     ax = fig.axes[0]
     assert ax.get_xlabel().endswith("[m]") and ax.get_ylabel().endswith("[kN]")
-    lines = [line for line in ax.get_lines() if len(line.get_ydata()) == NT]
-    assert len(lines) == 4
-    np.testing.assert_allclose(lines[1].get_ydata(), f01 / 1e3, rtol=CONVERSION_RTOL)
+    lines = [line for line in ax.get_lines() if len(line.get_ydata()) == nt]
+    assert [line.get_label() for line in lines] == ["wheelset 1, left rail", "wheelset 1, right rail",
+                                                    "wheelset 2, left rail", "wheelset 2, right rail"]
+    np.testing.assert_allclose(lines[1].get_ydata(), f12 / 1e3, rtol=CONVERSION_RTOL)
+    # the track as the file has it: the slab's start (dashed) and the sleepers over the void (dotted)
+    marks = sorted(line.get_xdata()[0] for line in ax.get_lines() if line.get_linestyle() in ("--", ":")
+                   and len(line.get_xdata()) == 2 and line.get_xdata()[0] == line.get_xdata()[1])
+    assert marks == sorted([track.x_of(10), track.x_of(11), track.section("slab").start])
 
 
 def test_ratios_against_speed_grouped(sweep_h5, tmp_path):

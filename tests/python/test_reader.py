@@ -1,31 +1,42 @@
-"""The run-file reader against files written with h5py in the layout of docs/outputs.md (conftest.py)."""
+"""The run-file reader on a file the solver wrote (conftest.run_file: tests/python/small.toml), compared with the
+file's datasets read by h5py; synthetic files only for an older layout, a partial run and an [output] selection."""
 
+import subprocess
+import sys
 import warnings
 
+import h5py
 import numpy as np
 import pytest
 
 import trackdyn
-from conftest import NS, NT, NW, OFFSETS, RATE, SPEED, START, STATIC, ballast_formula, force_formula, write_run
+from conftest import NT, START, force_formula, write_run
 
-# The reader only copies stored doubles: exact equality is expected; the formulas are recomputed here in the same
-# operation order, so any difference is a reader error. Quantities derived in the reader (position - offset)
-# get one rounding: a relative 1e-14 bound.
+# small.toml: 100 km/h from x = 3.5 m, samples at 5 kHz, a bogie with wheelsets 2.5 m apart, 22 sleepers at 0.6 m.
+SPEED = 100 / 3.6
+OUTPUT_RATE = 5000.0
+WHEELSET_SPACING = 2.5
+NS = 22
+# Quantities the reader derives (position - offset) get one rounding: a relative 1e-14 bound; the solver's
+# positions and times are sums of steps, within 1e-9 m and 1e-12 s of the closed form.
 DERIVED_RTOL = 1e-14
+POSITION_ATOL = 1e-9
+TIME_ATOL = 1e-12
 
 
-def test_get_returns_values_and_units(run_file):
+def raw(path, name):
+    with h5py.File(path, "r") as f:
+        return f[name][()]
+
+
+def test_get_returns_the_stored_values_and_units(run_file):
     with trackdyn.open(run_file) as r:
-        t, units = r.get("/time")
-        assert units == "s"
-        np.testing.assert_array_equal(t, np.arange(NT) / RATE)
         force, units = r.get("contact/force")   # leading slash optional
         assert units == "N"
-        assert force.shape == (NT, NW, 2)
-        names, units = r.get("/vehicle/dof_names")
-        assert list(names) == ["carbody.bounce", "carbody.pitch"]
-        assert "/contact/force" in r
-        assert "/contact/force" in r.datasets()
+        np.testing.assert_array_equal(force, raw(run_file, "/contact/force"))
+        names, _ = r.get("/vehicle/dof_names")
+        assert all(isinstance(n, str) for n in names) and any("wheelset1" in n for n in names)
+        assert "/contact/force" in r and "/contact/force" in r.datasets()
 
 
 def test_missing_dataset_is_a_clear_key_error(run_file):
@@ -40,28 +51,170 @@ def test_missing_dataset_is_a_clear_key_error(run_file):
 
 def test_time_position_and_attributes(run_file):
     with trackdyn.open(run_file) as r:
-        assert not r.is_static
-        np.testing.assert_array_equal(r.time, np.arange(NT) / RATE)
-        np.testing.assert_array_equal(r.position, START + SPEED * np.arange(NT) / RATE)
-        assert r.status == "complete"
-        attrs = r.attrs
-        assert attrs["schema_version"] == 1
-        assert attrs["trackdyn_version"] == "0.1.0"
-        assert attrs["case"].startswith("title")
+        assert not r.is_static and r.status == "complete"
+        t = r.time
+        np.testing.assert_allclose(t, np.arange(len(t)) / OUTPUT_RATE, rtol=0, atol=TIME_ATOL)
+        np.testing.assert_allclose(r.position, 3.5 + SPEED * t, rtol=0, atol=POSITION_ATOL)
+        assert r.attrs["title"].startswith("pytest: a bogie")
+        assert r.schema_version == r.attrs["schema_version"] >= 1
 
 
-def test_contact_force_selects_wheelset_and_rail(run_file):
-    k = np.arange(NT)
+def test_contact_force_selects_by_label(run_file):
+    force = raw(run_file, "/contact/force")
     with trackdyn.open(run_file) as r:
-        for w in range(NW):
-            for rail in (0, 1):
-                x, f = r.contact_force(wheelset=w, rail=rail)
-                np.testing.assert_array_equal(f, force_formula(k, w, rail))
-                np.testing.assert_allclose(x, START + SPEED * k / RATE - OFFSETS[w], rtol=DERIVED_RTOL)
-        with pytest.raises(IndexError, match="wheelset 4"):
-            r.contact_force(wheelset=NW)
-        with pytest.raises(IndexError, match="rail 2"):
-            r.contact_force(rail=2)
+        assert r.wheelsets == [1, 2]
+        x1, f = r.contact_force(wheelset=1, rail="left")   # 1 = the leading wheelset
+        np.testing.assert_array_equal(f, force[:, 0, 0])
+        np.testing.assert_array_equal(x1, r.position)
+        x2, f = r.contact_force(wheelset=2, rail="right")
+        np.testing.assert_array_equal(f, force[:, 1, 1])
+        np.testing.assert_allclose(x2, r.position - WHEELSET_SPACING, rtol=DERIVED_RTOL)
+        np.testing.assert_array_equal(r.contact_force(2, " Right ")[1], force[:, 1, 1])
+
+
+def test_wheelset_zero_is_a_value_error_naming_the_base(run_file):
+    with trackdyn.open(run_file) as r:
+        with pytest.raises(ValueError, match=r"wheelset 0: wheelsets are numbered from 1 \(1 = the leading one\)"):
+            r.contact_force(wheelset=0)
+        with pytest.raises(ValueError, match="numbered from 1"):
+            r.wheelset_position(0)
+        with pytest.raises(IndexError, match=r"wheelset 3 out of range: this file has wheelsets 1\.\.2"):
+            r.contact_force(wheelset=3)
+        with pytest.raises(ValueError, match='rail .middle.: expected "left" or "right"'):
+            r.contact_force(rail="middle")
+        # rails are named, never numbered: 0 and 1 are array positions, and a clear error
+        for position in (0, 1, 2):
+            with pytest.raises(ValueError, match=f'rail {position}: rails are named "left" and "right"'):
+                r.contact_force(rail=position)
+
+
+def test_sleeper_forces(run_file):
+    with trackdyn.open(run_file) as r:
+        force, x = r.sleeper_forces()
+        nt = len(r.time)
+    assert force.shape == (nt, NS)
+    np.testing.assert_array_equal(force, raw(run_file, "/sleeper/ballast_force"))
+    np.testing.assert_allclose(np.diff(x), 0.6, rtol=1e-12)
+
+
+def test_track_from_the_file(run_file):
+    with trackdyn.open(run_file) as r:
+        track = r.track
+        x = raw(run_file, "/sleeper/x")
+    assert [(s.label, s.name, s.first, s.last) for s in track.sections] == [(1, "ballast", 1, 12),
+                                                                             (2, "slab", 13, 22)]
+    assert list(track.sleepers) == list(range(1, NS + 1))
+    assert track.void_sleepers == [10, 11]
+    assert track.voids[0].gap_from == track.voids[0].gap_to == 0.001
+    assert track.x_of(10) == x[9]
+    # a section ends half a spacing past its last sleeper, where the next one starts
+    assert track.sections[0].end == track.sections[1].start == pytest.approx((x[11] + x[12]) / 2, abs=1e-12)
+    assert track.section_of(13).name == "slab" and track.section("slab").label == 2
+    with pytest.raises(ValueError, match="sleepers are numbered from 1"):
+        track.x_of(0)
+
+
+def test_summary(run_file):
+    with trackdyn.open(run_file) as r:
+        s, units = r.summary, r.summary_units
+    np.testing.assert_array_equal(s["overload"], raw(run_file, "/summary/overload"))
+    assert s["overload"].shape == (2, 2) and isinstance(s["max_rail_displacement"], float)
+    assert units["max_force"] == "N"
+
+
+def test_plot_is_an_attribute_of_the_package():
+    # a fresh interpreter: other tests import trackdyn.plot, which would set the attribute anyway
+    code = "import trackdyn, sys; sys.exit(0 if callable(trackdyn.plot.contact_force) else 1)"
+    assert subprocess.run([sys.executable, "-c", code]).returncode == 0
+
+
+def test_to_xarray_opens_every_group(run_file):
+    # schema_version >= 2: xarray.open_dataset on the file's dimension scales; 1: built with h5py (trackdyn.schema1)
+    with trackdyn.open(run_file) as r:
+        groups = r.to_xarray()
+        contact = r.to_xarray("contact")
+        assert set(groups) == set(r.groups()) and len(groups) >= 7
+        nt = len(r.time)
+    assert contact["force"].dims == ("time", "wheelset", "rail")
+    assert list(contact["wheelset"].values) == [1, 2]
+    assert [str(v) for v in contact["rail"].values] == ["left", "right"]
+    assert contact["force"].attrs["units"] == "N" and contact.sizes["time"] == nt
+    force = raw(run_file, "/contact/force")
+    np.testing.assert_array_equal(contact["force"].sel(wheelset=1, rail="left").values, force[:, 0, 0])
+    np.testing.assert_array_equal(contact["force"].sel(wheelset=2, rail="right").values, force[:, 1, 1])
+    np.testing.assert_array_equal(contact["time"].values, raw(run_file, "/time"))
+    sleeper = groups["/sleeper"]
+    assert list(sleeper["sleeper"].values) == list(range(1, NS + 1))
+    np.testing.assert_array_equal(sleeper["x"].values, raw(run_file, "/sleeper/x"))
+    np.testing.assert_array_equal(sleeper["ballast_force"].sel(sleeper=10).values,
+                                  raw(run_file, "/sleeper/ballast_force")[:, 9])
+    assert sleeper["bending_moment"].dims == ("time", "sleeper", "point")
+    assert groups["/rail"]["pad_force"].dims == ("time", "sleeper", "rail")
+    assert groups["/summary"]["overload"].dims == ("wheelset", "rail")
+
+
+def test_a_receptance_file_is_a_receptance(receptance_file):
+    # trackdyn.open on a receptance file said "static", then .position was a bare KeyError (new-user trial)
+    with h5py.File(receptance_file, "r") as f:
+        frequency, point = f["/receptance/frequency"][()], f["/receptance/point"][()]
+    with trackdyn.open(receptance_file) as r:
+        assert r.kind == "receptance" and not r.is_static and "receptance" in repr(r)
+        f, h = r.receptance()
+        with pytest.raises(KeyError, match="receptance file: no vehicle"):
+            _ = r.position
+        with pytest.raises(KeyError, match="receptance file: no /time"):
+            _ = r.time
+    np.testing.assert_array_equal(f, frequency)
+    np.testing.assert_array_equal(f, [50, 100, 150, 200, 250, 300])
+    np.testing.assert_array_equal(h.real, point[:, 0])
+    np.testing.assert_array_equal(h.imag, point[:, 1])
+    # well below the track's first resonance (about 100 Hz here) it is nearly a spring: the receptance at 50 Hz is
+    # positive (z down) and lags by a few degrees (damping), far less than the 90 degrees of a damper
+    assert h[0].real > 0 and abs(np.angle(h[0], deg=True)) < 30
+
+
+def test_a_run_file_has_no_receptance(run_file):
+    with trackdyn.open(run_file) as r:
+        assert r.kind == "dynamic"
+        with pytest.raises(KeyError, match="dynamic run file, not a receptance"):
+            r.receptance()
+
+
+def test_to_xarray_of_a_receptance(receptance_file):
+    with trackdyn.open(receptance_file) as r:
+        f, h = r.receptance()
+        ds = r.to_xarray("receptance")
+    np.testing.assert_array_equal(ds["frequency"].values, f)
+    point = ds["point"]
+    np.testing.assert_array_equal(point.sel(part="real").values + 1j * point.sel(part="imaginary").values, h)
+
+
+# ---- synthetic files: what a file of today's solver cannot show
+
+def test_to_xarray_of_a_static_analysis_has_position(tmp_path):
+    path = write_run(tmp_path / "static.h5", static_analysis=True)   # schema_version 1, no /time
+    with trackdyn.open(path) as r:
+        contact = r.to_xarray("contact")
+        vehicle = r.to_xarray("vehicle")
+    assert contact["force"].dims == ("position", "wheelset", "rail")
+    np.testing.assert_array_equal(contact["position"].values, START + 0.15 * np.arange(NT))
+    k, w, rail = 17, 3, 1
+    assert contact["force"].sel(wheelset=w + 1, rail="right")[k] == force_formula(k, w, rail)
+    assert "position" not in vehicle.data_vars and vehicle["wheelset_offset"].dims == ("wheelset",)
+
+
+def test_an_omitted_dataset_names_the_output_selection(tmp_path):
+    path = write_run(tmp_path / "selected.h5")
+    with h5py.File(path, "r+") as f:
+        del f["/sleeper/ballast_force"]
+        f.attrs["omitted"] = ["/sleeper/ballast_force", "/rail/pad_force"]
+    with trackdyn.open(path) as r:
+        assert r.omitted == ["/sleeper/ballast_force", "/rail/pad_force"]
+        with pytest.raises(trackdyn.OmittedError,
+                           match=r"'/sleeper/ballast_force' was left out .* by the case key output\.omit"):
+            r.sleeper_forces()
+        with pytest.raises(KeyError, match="not in the file"):   # absent, but not by selection
+            r.get("/sleeper/nothing")
 
 
 def test_contact_force_without_offsets_warns(tmp_path):
@@ -69,31 +222,10 @@ def test_contact_force_without_offsets_warns(tmp_path):
     with trackdyn.open(path) as r:
         with warnings.catch_warnings():
             warnings.simplefilter("error")
-            r.contact_force(0, 0)   # the leading wheelset needs no offset
+            r.contact_force(1, "left")   # the leading wheelset needs no offset
         with pytest.warns(UserWarning, match="wheelset_offset"):
-            x, _ = r.contact_force(2, 0)
+            x, _ = r.contact_force(3, "left")
         np.testing.assert_array_equal(x, r.position)
-
-
-def test_sleeper_forces(run_file):
-    with trackdyn.open(run_file) as r:
-        force, x = r.sleeper_forces()
-    assert force.shape == (NT, NS)
-    np.testing.assert_array_equal(force, ballast_formula(np.arange(NT)[:, None], np.arange(NS)[None, :]))
-    np.testing.assert_array_equal(x, 0.3 + 0.6 * np.arange(NS))
-
-
-def test_summary(run_file):
-    k = np.arange(NT)
-    expected_max = force_formula(k[:, None, None], np.arange(NW)[None, :, None], np.arange(2)[None, None, :]).max(0)
-    with trackdyn.open(run_file) as r:
-        s = r.summary
-        units = r.summary_units
-    np.testing.assert_array_equal(s["max_contact_force"], expected_max)
-    np.testing.assert_array_equal(s["overload"], expected_max / STATIC)
-    assert s["max_rail_displacement"] == 1.25e-3 and isinstance(s["max_rail_displacement"], float)
-    assert s["max_ballast_force_sleeper"] == 7 and isinstance(s["max_ballast_force_sleeper"], int)
-    assert units["max_contact_force"] == "N" and units["overload"] == "1"
 
 
 def test_static_analysis_and_partial_status(tmp_path):

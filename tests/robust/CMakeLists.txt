@@ -10,6 +10,7 @@ foreach(t run_output sweep_cases sweep_signals version)
   add_test(NAME robust_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${td} ${PROJECT_SOURCE_DIR})
   set_tests_properties(robust_${t} PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "fast;robust")
 endforeach()
+set_tests_properties(robust_sweep_signals PROPERTIES FIXTURES_REQUIRED trackdyn_python)  # sweep_check.py
 # Full disk (ulimit -f) and a read-only folder (an unprivileged user): exit 3, a clear message, nothing complete;
 # exit 77 (skipped, with a "SKIP: ..." line) where the machine does not allow the setup.
 foreach(mode full-disk read-only)

@@ -6,7 +6,7 @@
 # usage: sweep_signals.sh TRACKDYN SOURCE_DIR
 td=$1; src=$2
 source "$(dirname "$0")/common.sh"
-check="$py $src/tests/sweep/sweep_check.py"
+check="$src/.venv/bin/python $src/tests/sweep/sweep_check.py"  # the package as scripts/install_python.sh installed it
 cp long.toml one.toml
 printf '[sweep]\n"simulation.end" = ["30 m"]\n' >> one.toml
 # The tiny case (base, first) and a long variant.

@@ -1,7 +1,8 @@
-"""Checks of `trackdyn sweep` output used by the shell tests of tests/sweep (run with /usr/bin/python3).
+"""Checks of `trackdyn sweep` output used by the shell tests of tests/sweep (run with the repository's .venv python,
+scripts/install_python.sh).
 
-Every check reads the files with h5py / csv directly or through scripts/trackdyn/table.py read_summary_table (the
-reader notebooks use), and exits non-zero with a message on the first mismatch.
+Every check reads the files with h5py / csv directly or through the package's read_summary_table (the reader
+notebooks use), and exits non-zero with a message on the first mismatch.
 
   sweep_check.py singles SWEEP_DIR SINGLE_DIR N   row i of SWEEP_DIR/summary.{h5,csv} == SINGLE_DIR/i.h5 /summary
   sweep_check.py same SUMMARY_A SUMMARY_B         two summary.h5 equal in every column but wall_time
@@ -19,8 +20,7 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get("TRACKDYN_SOURCE_DIR", "."), "scripts"))
-from trackdyn.table import read_summary_table  # noqa: E402
+from trackdyn.table import read_summary_table
 
 # Per-case datasets of a run file's /summary and their summary-table columns; the comparison is bitwise (the
 # sweep's child is `trackdyn run`, and CSV numbers are written with shortest round-trip digits).

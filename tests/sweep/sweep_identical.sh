@@ -4,7 +4,7 @@
 set -euo pipefail
 td=$1; src=$2
 export TRACKDYN_SOURCE_DIR=$src
-py=/usr/bin/python3
+py=$src/.venv/bin/python  # the package (sweep_check.py reads through it) as scripts/install_python.sh installed it
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 cd "$work"
 "$td" sweep "$src/tests/sweep/tiny.toml" -o sweep --jobs 2 > sweep.out

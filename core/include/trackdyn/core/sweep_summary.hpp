@@ -3,7 +3,7 @@
 // written as DIR/summary.h5 (group /summary, one dataset per column with first axis = case, a `units` attribute on
 // each, the column order in the group's `columns` attribute) and DIR/summary.csv (header cells "name [units]";
 // per-wheelset arrays flattened to one column per wheelset and rail). Both are read by
-// scripts/trackdyn/table.py read_summary_table.
+// python/trackdyn/table.py read_summary_table.
 //
 // Columns, in order (w = wheelset 1..nw from the front, r = rail 0 left / 1 right; HDF5: an n × nw × 2 dataset
 // "X", CSV: columns "X.w<w>.r<r>", wheelset slowest):

@@ -8,6 +8,8 @@ Every dataset's ``units`` attribute gives the column's units.
 
 CSV: one header line of column names, each optionally followed by its unit in brackets (``speed [m/s]``); lines
 starting with ``#`` are comments. A column whose every cell is a number (or empty = NaN) is float; others are str.
+The per-wheel columns ``NAME.wW.RAIL`` (wheelset label W = 1..nw, RAIL ``r0``/``r1`` or ``left``/``right``) are
+also gathered into one n x nw x 2 column ``NAME``, as in the HDF5 table, which takes their place in ``columns``.
 
 Missing values are NaN: a failed case's cells, and the extremes (max_force, overload, ...) of a wheelset that never
 entered the summary window (its ``in_window`` count is 0; older files wrote +-inf there, read as NaN).
@@ -25,6 +27,9 @@ from .result import missing_as_nan
 __all__ = ["SummaryTable", "read_summary_table"]
 
 _HEADER = re.compile(r"^\s*(?P<name>.*?)\s*(?:\[(?P<units>[^\]]*)\])?\s*$")
+# A per-wheel CSV column: NAME.wW.RAIL with the wheelset's label W (1 = leading) and the rail.
+_PER_WHEEL = re.compile(r"^(?P<name>.+)\.w(?P<wheelset>[1-9][0-9]*)\.(?P<rail>r0|r1|left|right)$")
+_RAIL_POSITION = {"r0": 0, "left": 0, "r1": 1, "right": 1}
 
 
 class SummaryTable(dict):
@@ -129,7 +134,35 @@ def _read_csv(path):
             columns[name] = missing_as_nan(name.split(".")[0], np.array([_number(c) for c in cells], dtype=float))
         except ValueError:
             columns[name] = np.array([c.strip() for c in cells], dtype=object)
-    return SummaryTable(columns, units)
+    return _gather_per_wheel(columns, units, names)
+
+
+def _gather_per_wheel(columns, units, names):
+    """The table with each set of NAME.wW.RAIL columns also as one n x nw x 2 column NAME (NaN where a wheel's
+    column is absent), which takes the place of the first of them in the column order."""
+    groups = {}
+    for name in names:
+        match = _PER_WHEEL.match(name)
+        if match and columns[name].dtype.kind == "f":
+            groups.setdefault(match.group("name"), []).append(
+                (int(match.group("wheelset")) - 1, _RAIL_POSITION[match.group("rail")], name))
+    order = []
+    for name in names:
+        match = _PER_WHEEL.match(name)
+        base = match.group("name") if match else None
+        if base in groups and base not in columns:
+            nw = max(w for w, _, _ in groups[base]) + 1
+            gathered = np.full((len(columns[name]), nw, 2), np.nan)
+            for w, r, flat in groups[base]:
+                gathered[:, w, r] = columns[flat]
+            columns[base] = gathered
+            units[base] = units[name]
+            order.append(base)
+        elif base not in groups:
+            order.append(name)
+    table = SummaryTable(columns, units)
+    table.columns = order
+    return table
 
 
 def read_summary_table(path, group=None):

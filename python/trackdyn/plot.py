@@ -11,9 +11,10 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-__all__ = ["contact_force", "quantity_against_speed", "ratios_against_speed", "ratios_by_design", "unit_label"]
+from .labels import RAILS, rail_position
 
-_RAIL_NAMES = ("left", "right")
+__all__ = ["contact_force", "mark_track", "quantity_against_speed", "ratios_against_speed", "ratios_by_design",
+           "unit_label"]
 
 
 def unit_label(name, units):
@@ -34,22 +35,43 @@ def _finish(fig, path, dpi=120):
     return fig
 
 
-def contact_force(result, wheelsets=(0,), rails=(0, 1), path=None, title=None):
+def mark_track(ax, track, voids=True, sections=True):
+    """Marks a trackdyn.Track on an axis over x [m]: the section boundaries (dashed, named) and the sleepers over
+    a void (dotted), as the file describes them."""
+    if sections:
+        for s in track.sections[1:]:
+            ax.axvline(s.start, color="k", lw=0.8, ls="--")
+            ax.annotate(f"{s.name} ->", (s.start, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
+                        textcoords="offset points", fontsize="x-small")
+    if voids:
+        for n in track.void_sleepers:
+            ax.axvline(track.x_of(n), color="0.6", lw=0.7, ls=":")
+
+
+def contact_force(result, wheelsets=(1,), rails=("left", "right"), path=None, title=None, track=True):
     """Wheel-rail contact force [kN] against the wheelset's position [m].
 
-    ``result``: a trackdyn.Result; ``wheelsets`` / ``rails``: indices (0 = leading wheelset, 0 = left rail).
-    The static force from /contact/static_force is drawn dashed when the file has it.
+    ``result``: a trackdyn.Result; ``wheelsets``: labels (1 = leading); ``rails``: "left" / "right". The static
+    force is drawn dashed when the file has it; with ``track``, the section boundaries and the sleepers over a
+    void are marked (mark_track).
     """
+    from .result import STATIC_FORCE
+    from .labels import wheelset_position
+
     fig, (ax,) = _new_figure()
     static = None
-    if "/contact/static_force" in result:
-        static = result.get("/contact/static_force")[0]
+    if STATIC_FORCE in result:
+        static = result.get(STATIC_FORCE)[0]
     for w in np.atleast_1d(wheelsets):
         for r in np.atleast_1d(rails):
-            x, force = result.contact_force(int(w), int(r))
-            (line,) = ax.plot(x, force / 1e3, lw=0.9, label=f"wheelset {int(w)}, {_RAIL_NAMES[int(r)]} rail")
+            x, force = result.contact_force(int(w), r)
+            rail = RAILS[rail_position(r)]
+            (line,) = ax.plot(x, force / 1e3, lw=0.9, label=f"wheelset {int(w)}, {rail} rail")
             if static is not None:
-                ax.axhline(static[int(w), int(r)] / 1e3, ls="--", lw=0.7, color=line.get_color())
+                ax.axhline(static[wheelset_position(int(w), static.shape[0]), rail_position(rail)] / 1e3, ls="--",
+                           lw=0.7, color=line.get_color())
+    if track:
+        mark_track(ax, result.track)
     ax.set_xlabel(unit_label("Position of the wheelset", "m"))
     ax.set_ylabel(unit_label("Contact force", "kN"))
     ax.grid(True, alpha=0.3)
