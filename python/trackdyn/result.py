@@ -27,9 +27,8 @@ RESOLVED_CASE = "/case/resolved"            # the resolved case, TOML in SI (tra
 RECEPTANCE = "/receptance"                  # trackdyn receptance: frequency (Hz) and point (n x 2 real, imag; m/N)
 OMITTED = "omitted"                         # root attribute: the dataset paths the case's [output] omit left out
 OMIT_KEY = "output.omit"                    # the case key that leaves datasets out
-# The first schema_version in which every axis of every dataset has an HDF5 dimension scale, so that
-# xarray.open_dataset(path, group=G, engine="h5netcdf") opens every group.
-XARRAY_SCHEMA = 2
+# h5netcdf's refusal of a dataset with an unnamed axis (then trackdyn.h5dims names them).
+NO_DIMENSION_SCALE = "has no dimension scale"
 
 
 class SchemaError(ValueError):
@@ -308,13 +307,14 @@ class Result:
         SI units and each variable's ``units`` attribute; without ``group``, a dict of every group (``groups()``)
         to its Dataset.
 
-        A file of schema_version >= XARRAY_SCHEMA has a dimension scale on every axis and is opened with
-        ``xarray.open_dataset(path, group=G, engine="h5netcdf")``, lazily (values are read when used). An older file
-        has none: its Datasets are built with h5py from the dimension table of trackdyn.schema1, read at once.
+        A group whose datasets have dimension scales (every group from schema_version 2 on) is opened with
+        ``xarray.open_dataset(path, group=G, engine="h5netcdf")``, lazily (values are read when used). One without
+        (a schema_version 1 file, a receptance file), which h5netcdf refuses, is built with h5py from the dimension
+        table of trackdyn.h5dims, read at once.
         """
         import xarray as xr
 
-        from . import schema1
+        from . import h5dims
 
         version = self.schema_version
         groups = self.groups() if group is None else [self._normalise(group)]
@@ -326,14 +326,14 @@ class Result:
                     raise OmittedError(f"trackdyn: group '{g}' was left out of '{self.path}' by the case key "
                                        f"{OMIT_KEY} ([output] omit: {', '.join(left_out)})")
                 raise KeyError(f"trackdyn: no group '{g}' in '{self.path}' (groups: {', '.join(self.groups())})")
-            if version < XARRAY_SCHEMA:
-                datasets[g] = schema1.group_dataset(self._file, g, self.is_static)
-                continue
             try:
                 # SI numbers as stored: no CF decoding of "s" or "seconds" into timedeltas.
                 ds = xr.open_dataset(self.path, group=g, engine="h5netcdf", decode_times=False,
                                      decode_timedelta=False)
             except ValueError as error:
+                if NO_DIMENSION_SCALE in str(error):
+                    datasets[g] = h5dims.group_dataset(self._file, g, self.is_static)
+                    continue
                 raise SchemaError(f"trackdyn: '{self.path}' (schema_version {version}): group '{g}' does not open "
                                   f"with xarray: {error}") from error
             # Fixed-length string labels ("left", "right") as str, so that .sel(rail="left") works.

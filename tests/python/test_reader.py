@@ -129,7 +129,7 @@ def test_plot_is_an_attribute_of_the_package():
 
 
 def test_to_xarray_opens_every_group(run_file):
-    # schema_version >= 2: xarray.open_dataset on the file's dimension scales; 1: built with h5py (trackdyn.schema1)
+    # with dimension scales (schema_version 2): xarray.open_dataset; without (1): built with h5py (trackdyn.h5dims)
     with trackdyn.open(run_file) as r:
         groups = r.to_xarray()
         contact = r.to_xarray("contact")

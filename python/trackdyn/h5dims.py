@@ -1,8 +1,9 @@
-"""xarray Datasets of a run file without dimension scales (schema_version 1), built with h5py.
+"""xarray Datasets of a group whose datasets have no dimension scales, built with h5py.
 
-A schema_version 1 file names no axis, so ``xarray.open_dataset(..., engine="h5netcdf")`` refuses it. Here each
-dataset's dimensions come from the table below (the dimension names of schema_version 2, docs/outputs.md), and each
-group gets the coordinates those dimensions have there: time [s] (or position [m] in a static analysis), wheelset
+``xarray.open_dataset(..., engine="h5netcdf")`` refuses a dataset with an unnamed axis: every dataset of a
+schema_version 1 run file, and a receptance file's. Here each dataset's dimensions come from the table below (the
+dimension names of schema_version 2, docs/outputs.md), and each group gets the coordinates those dimensions have
+there: time [s] (or position [m] in a static analysis), wheelset
 1..nw, rail "left"/"right", sleeper 1..ns with x [m], point, dof (the vehicle coordinate names), rail_mode and
 sleeper_mode 1..n, bound "start"/"end"; and a receptance file's frequency [Hz] and part "real"/"imaginary".
 """
