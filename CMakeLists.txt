@@ -18,7 +18,7 @@ option(TRACKDYN_FUZZ "Build the libFuzzer harnesses fuzz/fuzz_* (clang only; scr
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(HDF5 REQUIRED COMPONENTS C CXX HL)
 find_package(tomlplusplus REQUIRED)
 # Spectra (Debian libspectra-dev, header-only): Arnoldi Ritz values of the RHS Jacobian (core/src/stability.cpp).
 find_package(spectra 1.0 REQUIRED)

@@ -16,6 +16,7 @@ add_library(trackdyn_core
   src/model_builder.cpp
   src/filter.cpp
   src/simulation.cpp
+  src/track_output.cpp
   src/stability.cpp
   src/time_step.cpp
   src/receptance.cpp

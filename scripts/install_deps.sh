@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libhdf5-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2 libbenchmark-dev
   libspectra-dev
   python3 python3-numpy python3-h5py python3-matplotlib python3-pytest
+  python3-xarray python3-h5netcdf python3-pint udunits-bin
   jupyter-nbconvert python3-ipykernel
   libopenmpi-dev openmpi-bin
   "$@"

@@ -13,6 +13,7 @@
 
 #include "trackdyn/core/case_keys.hpp"
 #include "trackdyn/core/case_override.hpp"
+#include "trackdyn/core/output_catalog.hpp"
 #include "trackdyn/core/units.hpp"
 #include "trackdyn/contact/support.hpp"
 #include "trackdyn/modes/rail_profiles.hpp"
@@ -1291,6 +1292,108 @@ struct CaseReader {
     t.finish();
   }
 
+  // [output] (docs/outputs.md "Output selection"): omit = [paths], rate = { "GROUP" = frequency }.
+  void read_output(Tab t) {
+    t.note("omit", "a list of dataset or group paths (docs/outputs.md)", "[]");
+    t.note("rate", "a table of \"GROUP\" = frequency, each dividing simulation.output_rate", "{}");
+    std::string valid;  // the names a user may give, for the messages
+    for (const OutputGroup& g : output_groups()) valid += std::string(valid.empty() ? "" : ", ") + g.path;
+    for (const std::string& d : output_datasets()) valid += ", " + d;
+    valid += ", /probes/NAME[/displacement|velocity|acceleration]";
+    std::set<std::string> probes;
+    for (const Probe& p : c.probes) probes.insert(p.name);
+    auto probe_path = [&](const std::string& path, bool group_only) {
+      if (path.rfind("/probes/", 0) != 0) return false;
+      const std::string rest = path.substr(8);
+      const std::size_t slash = rest.find('/');
+      const std::string name = rest.substr(0, slash);
+      if (probes.count(name) == 0) return false;
+      if (slash == std::string::npos) return true;
+      const std::string leaf = rest.substr(slash + 1);
+      return !group_only && (leaf == "displacement" || leaf == "velocity" || leaf == "acceleration");
+    };
+    toml::array omitted;
+    if (const toml::node* n = t.node("omit")) {
+      const toml::array* a = n->as_array();
+      if (a == nullptr) {
+        t.problem("omit", "expected a list of dataset or group paths, got " + type_name(*n));
+      } else {
+        for (const toml::node& e : *a) {
+          const auto* s = e.as_string();
+          const std::string path = s ? s->get() : "";
+          bool ok = probe_path(path, false) || path == "/probes";
+          for (const OutputGroup& g : output_groups()) ok = ok || path == g.path;
+          for (const std::string& d : output_datasets()) ok = ok || path == d;
+          if (s == nullptr) {
+            problems.add(&e, t.path("omit"), "expected a dataset or group path (a string), got " + type_name(e));
+          } else if (path == "/summary" || path.rfind("/summary/", 0) == 0) {
+            problems.add(&e, t.path("omit"),
+                         "/summary cannot be omitted: a sweep's summary and trackdyn.open read it");
+          } else if (!ok) {
+            problems.add(&e, t.path("omit"), "unknown dataset or group " + in_quotes(path) + "; expected one of " +
+                                                 valid);
+          } else if (std::find(c.output.omit.begin(), c.output.omit.end(), path) != c.output.omit.end()) {
+            problems.add(&e, t.path("omit"), in_quotes(path) + " is listed twice");
+          } else {
+            c.output.omit.push_back(path);
+            omitted.push_back(path);
+          }
+        }
+      }
+    }
+    t.out()->insert_or_assign("omit", std::move(omitted));
+    toml::table rates;
+    if (const toml::node* n = t.node("rate")) {
+      const toml::table* rt = n->as_table();
+      if (rt == nullptr) t.problem("rate", "expected a table of \"GROUP\" = frequency, got " + type_name(*n));
+      std::vector<std::pair<std::string, const toml::node*>> entries;
+      if (rt != nullptr)
+        for (auto&& [k, v] : *rt) entries.emplace_back(std::string(k.str()), &v);
+      std::stable_sort(entries.begin(), entries.end(),
+                       [](const auto& a, const auto& b) { return before(*a.second, *b.second); });
+      std::string series_groups;
+      for (const OutputGroup& g : output_groups())
+        if (g.series) series_groups += std::string(series_groups.empty() ? "" : ", ") + g.path;
+      series_groups += ", /probes/NAME";
+      const double base = c.simulation.output_rate;
+      for (const auto& [group, v] : entries) {
+        const std::string key = t.path("rate") + "." + in_quotes(group);
+        bool ok = probe_path(group, true);
+        for (const OutputGroup& g : output_groups()) ok = ok || (g.series && group == g.path);
+        if (!ok) {
+          problems.add(v, key, "unknown group of time series " + in_quotes(group) + "; expected one of " +
+                                   series_groups);
+          continue;
+        }
+        if (c.simulation.analysis != Analysis::dynamic) {
+          problems.add(v, key, "a static analysis has no sample rate (simulation.analysis = \"static\")");
+          continue;
+        }
+        double rate = 0.0;
+        try {
+          if (!v->is_string()) throw UnitError(v->is_number() ? no_unit_message(value_text(*v), kFrequency)
+                                                              : "expected a frequency, got " + type_name(*v));
+          rate = parse_quantity(v->as_string()->get(), kFrequency);
+        } catch (const UnitError& err) {
+          problems.add(v, key, err.what());
+          continue;
+        }
+        const double every = base / rate;
+        const double whole = std::round(every);
+        if (!(rate > 0.0) || whole < 1.0 || std::abs(every - whole) > 1e-9 * whole) {
+          problems.add(v, key, "expected a rate that divides simulation.output_rate (" +
+                                   format_quantity(base, kFrequency) + ") a whole number of times, got " +
+                                   format_quantity(rate, kFrequency));
+          continue;
+        }
+        c.output.rates.push_back({group, rate, static_cast<int>(whole)});
+        rates.insert_or_assign(group, format_quantity(rate, kFrequency));
+      }
+    }
+    t.out()->insert_or_assign("rate", std::move(rates));
+    t.finish();
+  }
+
   static std::string toml_text(const toml::node& n) {
     toml::array holder;
     holder.push_back(n);
@@ -1434,6 +1537,7 @@ struct CaseReader {
     read_irregularities(t);
     read_wheel_defects(t, nw);
     read_summary(t.sub("summary"));
+    read_output(t.sub("output"));
     read_sweep(t);
     t.finish();
   }

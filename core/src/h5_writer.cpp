@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include <hdf5.h>
+#include <hdf5_hl.h>  // H5DS: dimension scales
 
 #include <algorithm>
 #include <array>
@@ -226,6 +227,22 @@ std::vector<std::string> read_string_values(hid_t stored_type, std::size_t n,
   return values;
 }
 
+/// The group holding `path` ("/" for a root object).
+std::string parent_group(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  return slash == 0 || slash == std::string::npos ? "/" : path.substr(0, slash);
+}
+
+/// Whether `path` is `prefix` or lies under it.
+bool under(const std::string& path, const std::string& prefix) {
+  return path == prefix || prefix == "/" ||
+         (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 && path[prefix.size()] == '/');
+}
+
+std::string child(const std::string& group, const std::string& name) {
+  return group == "/" ? "/" + name : group + "/" + name;
+}
+
 }  // namespace
 
 // ----------------------------------------------------------------------------------------------------
@@ -248,7 +265,13 @@ H5Writer::~H5Writer() {
 H5Writer::H5Writer(H5Writer&& other) noexcept
     : path_(std::move(other.path_)),
       file_(std::exchange(other.file_, -1)),
-      series_(std::move(other.series_)) {
+      series_(std::move(other.series_)),
+      coordinates_(std::move(other.coordinates_)),
+      record_(std::move(other.record_)),
+      scales_(std::move(other.scales_)),
+      omit_(std::move(other.omit_)),
+      every_(std::move(other.every_)),
+      omitted_(std::move(other.omitted_)) {
   other.series_.clear();
 }
 
@@ -262,6 +285,12 @@ H5Writer& H5Writer::operator=(H5Writer&& other) noexcept {
     path_ = std::move(other.path_);
     file_ = std::exchange(other.file_, -1);
     series_ = std::move(other.series_);
+    coordinates_ = std::move(other.coordinates_);
+    record_ = std::move(other.record_);
+    scales_ = std::move(other.scales_);
+    omit_ = std::move(other.omit_);
+    every_ = std::move(other.every_);
+    omitted_ = std::move(other.omitted_);
     other.series_.clear();
   }
   return *this;
@@ -276,6 +305,7 @@ void H5Writer::require_open(const char* operation) const {
 void H5Writer::set_attribute(const std::string& object_path, const std::string& name,
                              const std::string& value) {
   require_open("write attribute");
+  if (left_out(object_path, false)) return;
   silence_hdf5();
   Handle type = variable_string_type();
   const char* text = value.c_str();
@@ -290,6 +320,7 @@ void H5Writer::set_attribute(const std::string& object_path, const std::string& 
 void H5Writer::set_attribute(const std::string& object_path, const std::string& name,
                              double value) {
   require_open("write attribute");
+  if (left_out(object_path, false)) return;
   silence_hdf5();
   write_attribute(file_, path_, object_path, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {}, &value);
 }
@@ -297,6 +328,7 @@ void H5Writer::set_attribute(const std::string& object_path, const std::string& 
 void H5Writer::set_attribute(const std::string& object_path, const std::string& name,
                              const std::vector<double>& value) {
   require_open("write attribute");
+  if (left_out(object_path, false)) return;
   silence_hdf5();
   write_attribute(file_, path_, object_path, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
                   {value.size()}, value.data());
@@ -305,6 +337,7 @@ void H5Writer::set_attribute(const std::string& object_path, const std::string& 
 void H5Writer::set_attribute(const std::string& object_path, const std::string& name,
                              const std::vector<std::string>& value) {
   require_open("write attribute");
+  if (left_out(object_path, false)) return;
   silence_hdf5();
   Handle type = variable_string_type();
   std::vector<const char*> texts;
@@ -322,26 +355,28 @@ void H5Writer::set_int64_attribute(const std::string& object_path, const std::st
 }
 
 void H5Writer::write(const std::string& path, const double* data, const std::vector<hsize_t>& shape,
-                     const std::string& units) {
+                     const std::string& units, const Dims& dims) {
   require_open("write dataset");
+  if (left_out(path, true)) return;
   silence_hdf5();
   write_fixed(file_, path_, path, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, shape, data);
   write_units(file_, path_, path, units);
+  attach_dims(path, dims, shape.size());
 }
 
 void H5Writer::write(const std::string& path, const std::vector<double>& data,
-                     const std::vector<hsize_t>& shape, const std::string& units) {
+                     const std::vector<hsize_t>& shape, const std::string& units, const Dims& dims) {
   if (data.size() != product(shape)) {
     throw OutputError("HDF5: cannot write dataset '" + path + "' in '" + path_ +
                       "': " + std::to_string(data.size()) + " values for a shape of " +
                       std::to_string(product(shape)));
   }
-  write(path, data.data(), shape, units);
+  write(path, data.data(), shape, units, dims);
 }
 
 void H5Writer::write(const std::string& path, const std::vector<double>& values,
-                     const std::string& units) {
-  write(path, values.data(), {values.size()}, units);
+                     const std::string& units, const Dims& dims) {
+  write(path, values.data(), {values.size()}, units, dims);
 }
 
 void H5Writer::write(const std::string& path, double value, const std::string& units) {
@@ -349,16 +384,19 @@ void H5Writer::write(const std::string& path, double value, const std::string& u
 }
 
 void H5Writer::write(const std::string& path, const std::int64_t* data,
-                     const std::vector<hsize_t>& shape, const std::string& units) {
+                     const std::vector<hsize_t>& shape, const std::string& units, const Dims& dims) {
   require_open("write dataset");
+  if (left_out(path, true)) return;
   silence_hdf5();
   write_fixed(file_, path_, path, H5T_STD_I64LE, H5T_NATIVE_INT64, shape, data);
   write_units(file_, path_, path, units);
+  attach_dims(path, dims, shape.size());
 }
 
 void H5Writer::write_strings(const std::string& path, const std::vector<std::string>& values,
-                             const std::string& units) {
+                             const std::string& units, const Dims& dims) {
   require_open("write dataset");
+  if (left_out(path, true)) return;
   silence_hdf5();
   Handle type = variable_string_type();
   std::vector<const char*> texts;
@@ -366,11 +404,13 @@ void H5Writer::write_strings(const std::string& path, const std::vector<std::str
   for (const auto& v : values) texts.push_back(v.c_str());
   write_fixed(file_, path_, path, type.get(), type.get(), {values.size()}, texts.data());
   write_units(file_, path_, path, units);
+  attach_dims(path, dims, 1);
 }
 
 void H5Writer::write_string(const std::string& path, const std::string& value,
                             const std::string& units) {
   require_open("write dataset");
+  if (left_out(path, true)) return;
   silence_hdf5();
   Handle type = variable_string_type();
   const char* text = value.c_str();
@@ -379,7 +419,27 @@ void H5Writer::write_string(const std::string& path, const std::string& value,
 }
 
 int H5Writer::create_series(const std::string& path, const std::vector<hsize_t>& sample_shape,
-                            const std::string& units) {
+                            const std::string& units, const Dims& dims) {
+  if (left_out(path, true)) {  // [output] omit: a handle whose append does nothing
+    require_open("create series");
+    Series skipped;
+    skipped.path = path;
+    skipped.omitted = true;
+    series_.push_back(std::move(skipped));
+    return static_cast<int>(series_.size() - 1);
+  }
+  const int id = create_series_unlabelled(path, sample_shape, units);
+  if (!record_.dim.empty()) {
+    Dims all{record_.dim};
+    all.insert(all.end(), dims.begin(), dims.end());
+    if (dims.empty() && !sample_shape.empty()) all.clear();  // unnamed sample axes: none named
+    attach_dims(path, all, sample_shape.size() + 1);
+  }
+  return id;
+}
+
+int H5Writer::create_series_unlabelled(const std::string& path, const std::vector<hsize_t>& sample_shape,
+                                       const std::string& units) {
   require_open("create series");
   silence_hdf5();
   if (std::find(sample_shape.begin(), sample_shape.end(), hsize_t{0}) != sample_shape.end()) {
@@ -419,8 +479,155 @@ int H5Writer::create_series(const std::string& path, const std::vector<hsize_t>&
   write_units(file_, path_, path, units);
   s.buffer.assign(static_cast<std::size_t>(s.block_rows) * s.sample_size, 0.0);
   s.dataset = dataset.release();
+  std::size_t longest = 0;  // the innermost [output] rate group holding the series
+  for (const auto& [group, every] : every_) {
+    if (under(path, group) && group.size() >= longest) {
+      longest = group.size();
+      s.every = every;
+    }
+  }
   series_.push_back(std::move(s));
   return static_cast<int>(series_.size() - 1);
+}
+
+void H5Writer::define_coordinate(const std::string& dim, const std::vector<std::int64_t>& labels,
+                                 const std::string& meaning) {
+  Coordinate& c = coordinates_[dim];
+  c.kind = Coordinate::Kind::labels;
+  c.labels = labels;
+  c.meaning = meaning;
+}
+
+void H5Writer::define_coordinate(const std::string& dim, const std::vector<std::string>& names,
+                                 const std::string& meaning) {
+  Coordinate& c = coordinates_[dim];
+  c.kind = Coordinate::Kind::names;
+  c.names = names;
+  c.meaning = meaning;
+}
+
+void H5Writer::define_auxiliary(const std::string& dim, const std::string& name, const std::vector<double>& values,
+                                const std::string& units, const std::string& meaning) {
+  const auto it = coordinates_.find(dim);
+  if (it == coordinates_.end())
+    throw OutputError("HDF5: auxiliary coordinate '" + name + "' of undefined dimension '" + dim + "'");
+  it->second.auxiliaries.push_back({name, units, meaning, values, {}, false});
+}
+
+void H5Writer::define_auxiliary(const std::string& dim, const std::string& name,
+                                const std::vector<std::string>& names, const std::string& meaning) {
+  const auto it = coordinates_.find(dim);
+  if (it == coordinates_.end())
+    throw OutputError("HDF5: auxiliary coordinate '" + name + "' of undefined dimension '" + dim + "'");
+  it->second.auxiliaries.push_back({name, "", meaning, {}, names, true});
+}
+
+void H5Writer::define_record(const std::string& dim, const std::string& units, const std::string& meaning) {
+  if (!record_.dim.empty()) throw OutputError("HDF5: the record dimension of '" + path_ + "' is already defined");
+  record_.dim = dim;
+  record_.units = units;
+  record_.meaning = meaning;
+}
+
+void H5Writer::append_record(double value) {
+  ++record_.rows;
+  for (const int s : record_.series) append(s, &value);
+}
+
+void H5Writer::omit(const std::vector<std::string>& paths) { omit_.insert(omit_.end(), paths.begin(), paths.end()); }
+
+void H5Writer::keep_every(const std::string& group, int every) {
+  if (every < 1) throw OutputError("HDF5: keep_every(" + group + ", " + std::to_string(every) + "): expected >= 1");
+  every_.emplace_back(group, every);
+}
+
+bool H5Writer::left_out(const std::string& path, bool dataset) {
+  for (const std::string& p : omit_) {
+    if (!under(path, p)) continue;
+    if (dataset && std::find(omitted_.begin(), omitted_.end(), path) == omitted_.end()) omitted_.push_back(path);
+    return true;
+  }
+  return false;
+}
+
+void H5Writer::add_coordinates(const std::string& group, const Dims& dims) {
+  require_open("write coordinates");
+  if (left_out(group, false)) return;
+  silence_hdf5();
+  for (const std::string& d : dims) ensure_scale(group, d);
+}
+
+std::string H5Writer::ensure_scale(const std::string& group, const std::string& dim) {
+  const std::string path = child(group, dim);
+  if (scales_.count(path) > 0) return path;
+  const Coordinate* coordinate = nullptr;
+  if (dim == record_.dim) {
+    if (record_.rows > 0) {
+      throw OutputError("HDF5: cannot write '" + path + "' in '" + path_ + "': the record coordinate of a group "
+                        "is created before the first sample (add_coordinates)");
+    }
+    const int id = create_series_unlabelled(path, {}, record_.units);
+    record_.series.push_back(id);
+    if (!record_.meaning.empty()) set_attribute(path, "meaning", record_.meaning);
+  } else {
+    const auto it = coordinates_.find(dim);
+    if (it == coordinates_.end())
+      throw OutputError("HDF5: cannot write '" + path + "' in '" + path_ + "': no coordinate '" + dim + "' defined");
+    coordinate = &it->second;
+    if (coordinate->kind == Coordinate::Kind::labels) {
+      write_fixed(file_, path_, path, H5T_STD_I64LE, H5T_NATIVE_INT64, {coordinate->labels.size()},
+                  coordinate->labels.data());
+      write_units(file_, path_, path, "1");
+    } else {
+      Handle type = variable_string_type();
+      std::vector<const char*> texts;
+      for (const auto& v : coordinate->names) texts.push_back(v.c_str());
+      write_fixed(file_, path_, path, type.get(), type.get(), {texts.size()}, texts.data());
+      write_units(file_, path_, path, "");
+    }
+    if (!coordinate->meaning.empty()) set_attribute(path, "meaning", coordinate->meaning);
+  }
+  {
+    Handle scale = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose, "open", path, path_);
+    check(H5DSset_scale(scale.get(), dim.c_str()), "make a dimension scale of", path, path_);
+  }
+  scales_.insert(path);
+  if (coordinate != nullptr) {
+    for (const Coordinate::Auxiliary& a : coordinate->auxiliaries) {
+      const std::string aux = child(group, a.name);
+      if (scales_.count(aux) > 0) continue;
+      scales_.insert(aux);
+      if (a.text)
+        write_strings(aux, a.names, "", Dims{dim});
+      else
+        write(aux, a.values, a.units, Dims{dim});
+      if (!a.meaning.empty()) set_attribute(aux, "meaning", a.meaning);
+    }
+  }
+  return path;
+}
+
+void H5Writer::attach_dims(const std::string& path, const Dims& dims, std::size_t rank) {
+  if (dims.empty()) return;
+  if (dims.size() != rank) {
+    throw OutputError("HDF5: cannot name the axes of '" + path + "' in '" + path_ + "': " +
+                      std::to_string(dims.size()) + " names for " + std::to_string(rank) + " axes");
+  }
+  const std::string group = parent_group(path);
+  std::string auxiliaries;  // the CF `coordinates` attribute: the non-index coordinates of its dimensions
+  for (std::size_t axis = 0; axis < rank; ++axis) {
+    const std::string scale_path = ensure_scale(group, dims[axis]);
+    Handle dataset = checked(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose, "open", path, path_);
+    Handle scale = checked(H5Dopen2(file_, scale_path.c_str(), H5P_DEFAULT), H5Dclose, "open", scale_path, path_);
+    const auto index = static_cast<unsigned>(axis);
+    check(H5DSattach_scale(dataset.get(), scale.get(), index), "attach a dimension scale to", path, path_);
+    check(H5DSset_label(dataset.get(), index, dims[axis].c_str()), "label an axis of", path, path_);
+    const auto it = coordinates_.find(dims[axis]);
+    if (it == coordinates_.end()) continue;
+    for (const Coordinate::Auxiliary& a : it->second.auxiliaries)
+      if (child(group, a.name) != path) auxiliaries += (auxiliaries.empty() ? "" : " ") + a.name;
+  }
+  if (!auxiliaries.empty()) set_attribute(path, "coordinates", auxiliaries);
 }
 
 void H5Writer::append(int series, const double* sample) {
@@ -429,6 +636,14 @@ void H5Writer::append(int series, const double* sample) {
   }
   require_open("append to series");
   Series& s = series_[static_cast<std::size_t>(series)];
+  if (s.omitted) return;
+  if (s.every > 1) {  // [output] rate: rows 0, every, 2 every, ...
+    if (s.skipped != 0) {
+      if (++s.skipped == s.every) s.skipped = 0;
+      return;
+    }
+    s.skipped = 1;
+  }
   std::memcpy(s.buffer.data() + static_cast<std::size_t>(s.buffered_rows) * s.sample_size, sample,
               s.sample_size * sizeof(double));
   if (++s.buffered_rows == s.block_rows) write_block(s);
@@ -483,6 +698,7 @@ void H5Writer::flush() {
 void H5Writer::close() {
   if (file_ < 0) return;
   try {
+    if (!omitted_.empty()) set_attribute("/", "omitted", omitted_);
     flush();
   } catch (...) {
     release();

@@ -24,6 +24,7 @@
 #include "trackdyn/core/static_solver.hpp"
 #include "trackdyn/core/time_step.hpp"
 #include "trackdyn/core/version.hpp"
+#include "track_output.hpp"
 
 namespace trackdyn::core {
 
@@ -31,7 +32,7 @@ namespace odeint = boost::numeric::odeint;
 
 namespace {
 
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;  // 2: dimension scales, coordinates, /track, split vehicle units
 
 /// The bytes of a file a case reads, for case_hash; a file that cannot be read hashes as a marker, and the run
 /// itself reports it.
@@ -46,10 +47,9 @@ std::string file_bytes(const std::string& path) {
 /// element's datasets (their open_output, part_output.hpp).
 class Recorder {
  public:
-  Recorder(H5Writer* h5, const Model& m, const Scenario& scenario, const ModelInfo& info, bool with_time)
-      : h5_(h5), m_(m), s_(scenario), info_(info) {
+  Recorder(H5Writer* h5, const Model& m, const Scenario& scenario, const ModelInfo& info, bool dynamic)
+      : h5_(h5), m_(m), s_(scenario), info_(info), dynamic_(dynamic) {
     if (!h5_) return;
-    if (with_time) time_ = h5_->create_series("/time", {}, "s");
     for (const auto& sub : m.substructures)
       if (PartOutputPtr out = sub->open_output(m, *h5_)) parts_.push_back(std::move(out));
     for (const auto& el : m.elements)
@@ -68,7 +68,9 @@ class Recorder {
   void record(double t, const State& x, const State& dxdt, const Workspace& ws) {
     if (!h5_) return;
     const StateLayout& L = m_.layout;
-    if (time_ >= 0) h5_->append(time_, &t);
+    // the record coordinate (every group's copy of time, or of position in a static analysis) before the parts'
+    // rows
+    h5_->append_record(dynamic_ ? t : s_.wheelset_position(m_, 0, t));
     for (const PartOutputPtr& part : parts_) part->record(m_, s_, t, x, dxdt, ws);
     for (std::size_t p = 0; p < probes_.size(); ++p) {
       const int r = info_.probe_rail[p];
@@ -87,7 +89,7 @@ class Recorder {
   const Model& m_;
   const Scenario& s_;
   const ModelInfo& info_;
-  int time_ = -1;
+  bool dynamic_;
   std::vector<PartOutputPtr> parts_;
   std::vector<std::array<int, 3>> probes_;
 };
@@ -168,34 +170,37 @@ class SummaryTracker {
 
 void write_summary(H5Writer& h5, const RunSummary& s, int nw) {
   const std::vector<hsize_t> shape = {static_cast<hsize_t>(nw), 2};
-  h5.write("/summary/static_force", s.static_force, shape, "N");
-  h5.write("/summary/max_force", s.max_force, shape, "N");
-  h5.write("/summary/min_force", s.min_force, shape, "N");
+  const Dims dims = {"wheelset", "rail"};
+  h5.write("/summary/static_force", s.static_force, shape, "N", dims);
+  h5.write("/summary/max_force", s.max_force, shape, "N", dims);
+  h5.write("/summary/min_force", s.min_force, shape, "N", dims);
   std::vector<double> over, under;
   for (std::size_t j = 0; j < s.static_force.size(); ++j) {
     over.push_back(ratio(s.max_force[j], s.static_force[j]));
     under.push_back(ratio(s.min_force[j], s.static_force[j]));
   }
-  h5.write("/summary/overload", over, shape, "1");
-  h5.write("/summary/unload", under, shape, "1");
+  h5.write("/summary/overload", over, shape, "1", dims);
+  h5.write("/summary/unload", under, shape, "1", dims);
   if (!s.max_force_filtered.empty()) {
-    h5.write("/summary/max_force_filtered", s.max_force_filtered, shape, "N");
-    h5.write("/summary/min_force_filtered", s.min_force_filtered, shape, "N");
+    h5.write("/summary/max_force_filtered", s.max_force_filtered, shape, "N", dims);
+    h5.write("/summary/min_force_filtered", s.min_force_filtered, shape, "N", dims);
   }
-  h5.write("/summary/loss_of_contact", s.loss_of_contact, shape, "s");
-  h5.write("/summary/in_window", s.in_window, shape, "1 (steps)");
+  h5.write("/summary/loss_of_contact", s.loss_of_contact, shape, "s", dims);
+  h5.write("/summary/in_window", s.in_window, shape, "1", dims);
+  h5.set_attribute("/summary/in_window", "units_note", "a count of steps");
   h5.set_attribute("/summary/in_window", "meaning",
                    "steps each wheel spent inside /summary/window; 0: it never entered it and its extremes are NaN "
                    "(missing)");
   h5.write("/summary/max_rail_displacement", s.max_rail_displacement, "m");
   h5.write("/summary/max_pad_force", s.max_pad_force, "N");
   const double kNaN = std::numeric_limits<double>::quiet_NaN();  // sleeper 0: no wheelset in the window
-  h5.write("/summary/max_pad_force_sleeper", s.max_pad_force_sleeper > 0 ? s.max_pad_force_sleeper : kNaN,
-           "1 (1-based)");
+  h5.write("/summary/max_pad_force_sleeper", s.max_pad_force_sleeper > 0 ? s.max_pad_force_sleeper : kNaN, "1");
+  h5.set_attribute("/summary/max_pad_force_sleeper", "units_note", "a sleeper label (1-based)");
   h5.write("/summary/max_ballast_force", s.max_ballast_force, "N");
   h5.write("/summary/max_ballast_force_sleeper",
-           s.max_ballast_force_sleeper > 0 ? s.max_ballast_force_sleeper : kNaN, "1 (1-based)");
-  h5.write("/summary/window", std::vector<double>{s.window_start, s.window_end}, "m");
+           s.max_ballast_force_sleeper > 0 ? s.max_ballast_force_sleeper : kNaN, "1");
+  h5.set_attribute("/summary/max_ballast_force_sleeper", "units_note", "a sleeper label (1-based)");
+  h5.write("/summary/window", std::vector<double>{s.window_start, s.window_end}, "m", {"bound"});
 }
 
 void check_finite(const Model& m, const Scenario& s, const State& x, double t) {
@@ -411,23 +416,73 @@ std::unique_ptr<H5Writer> open_output(const Case& c, const Model& m, const Model
                                       const RunOptions& options) {
   if (options.output.empty()) return nullptr;
   const int nw = m.num_wheelsets();
+  const int ns = m.num_sleepers();
   check_output_fits(info.size, options.output);
   auto h5 = std::make_unique<H5Writer>(writing_path(options.output));
+  // [output]: what is left out and which groups are sampled more slowly (docs/outputs.md "Output selection")
+  h5->omit(c.output.omit);
+  for (const OutputSettings::Rate& r : c.output.rates) h5->keep_every(r.group, r.every);
   write_case_header(*h5, c);
-  h5->write_strings("/vehicle/dof_names", m.vehicle->dof_names());
-  h5->write("/sleeper/x", info.sleeper_x, "m");
+  // The coordinates every group writes for itself (docs/outputs.md "Dimensions and coordinates"): labels are
+  // 1-based, rails are named.
+  const bool dynamic = c.simulation.analysis == Analysis::dynamic;
+  if (dynamic)
+    h5->define_record("time", "s", "sample k at t = k / output_rate");
+  else
+    h5->define_record("position", "m", "x of the leading wheelset at each load position");
+  auto labels = [](std::size_t n) {
+    std::vector<std::int64_t> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<std::int64_t>(i) + 1;
+    return v;
+  };
+  h5->define_coordinate("wheelset", labels(static_cast<std::size_t>(nw)), "wheelset label, 1 = leading");
   std::vector<double> offsets;
   for (int k = 0; k < nw; ++k) offsets.push_back(-m.vehicle->wheelset_x(k));
-  h5->write("/vehicle/wheelset_offset", offsets, "m");
-  h5->set_attribute("/vehicle/wheelset_offset", "meaning", "distance of each wheelset behind the leading one");
+  if (nw > 0)
+    h5->define_auxiliary("wheelset", "wheelset_offset", offsets, "m",
+                         "distance of each wheelset behind the leading one");
+  h5->define_coordinate("rail", std::vector<std::string>{"left", "right"},
+                        "rail, seen in the direction of travel (position 0 = left)");
+  h5->define_coordinate("sleeper", labels(static_cast<std::size_t>(ns)), "sleeper label, 1 = first (smallest x)");
+  h5->define_auxiliary("sleeper", "x", info.sleeper_x, "m", "sleeper position");
+  h5->define_coordinate("bound", std::vector<std::string>{"start", "end"}, "the two ends of an interval");
   std::vector<double> fr(static_cast<std::size_t>(m.rail.size()));
   for (int n = 0; n < m.rail.size(); ++n) fr[n] = m.rail.beam->omega()[n] / (2 * M_PI);
-  h5->write("/modes/rail/frequency", fr, "Hz");
   std::vector<double> fs;
   for (const SleeperType& t : m.sleeper_types)
     for (int n = 0; n < t.size(); ++n) fs.push_back(std::sqrt(t.coeff.omega2[n]) / (2 * M_PI));
-  h5->write("/modes/sleeper/frequency", fs, "Hz");
-  h5->set_attribute("/sleeper/x", "numbering", "index i holds sleeper i+1 (files and messages are 1-based)");
+  h5->define_coordinate("rail_mode", labels(fr.size()), "rail mode label, 1 = lowest");
+  h5->define_coordinate("sleeper_mode", labels(fs.size()),
+                        "sleeper mode label: each sleeper type's modes in turn");
+  if (dynamic) h5->add_coordinates("/", {"time"});
+  else h5->add_coordinates("/track", {"position"});  // /track/stiffness, written after the last position
+  if (nw > 0) h5->add_coordinates("/vehicle", dynamic ? Dims{"wheelset"} : Dims{"wheelset", "position"});
+  h5->add_coordinates("/sleeper", {"sleeper"});
+  if (!fr.empty()) h5->write("/modes/rail/frequency", fr, "Hz", {"rail_mode"});
+  if (!fs.empty()) h5->write("/modes/sleeper/frequency", fs, "Hz", {"sleeper_mode"});
+  write_track_description(*h5, c, info.sleeper_x);
+  if (nw > 0) {  // the contact law of each wheelset (the same on both rails); NaN where the other law is used
+    const double kNaN = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> hertz(static_cast<std::size_t>(nw), kNaN), linear = hertz;
+    bool any_hertz = false, any_linear = false;
+    for (std::size_t k = 0; k < hertz.size(); ++k) {
+      const contact::WheelRailContact& law = m.contact[k];
+      if (law.model == contact::ContactModel::kHertz) {
+        hertz[k] = law.hertz.constant;
+        any_hertz = true;
+      } else {
+        linear[k] = law.linear.stiffness;
+        any_linear = true;
+      }
+    }
+    if (any_hertz) {
+      h5->write("/contact/hertz_constant", hertz, "N m-1.5", {"wheelset"});
+      h5->set_attribute("/contact/hertz_constant", "units_note",
+                        "N/m^1.5 (F = C_H delta^1.5): UDUNITS has no fractional powers and reads this string as "
+                        "0.5 N/m; pint reads N / m ** 1.5 from \"N m^-1.5\"");
+    }
+    if (any_linear) h5->write("/contact/linear_stiffness", linear, "N/m", {"wheelset"});
+  }
   return h5;
 }
 
@@ -459,7 +514,7 @@ void run_static_positions(Run& run, Recorder& rec, SummaryTracker& tracker, H5Wr
     ++run.steps;
     progress_line(run.progress, (k + 1.0) / npos, run.elapsed());
   }
-  if (h5) h5->write("/track/stiffness", stiffness, {stiffness.size() / 2, 2}, "N/m");
+  if (h5) h5->write("/track/stiffness", stiffness, {stiffness.size() / 2, 2}, "N/m", {"position", "rail"});
 }
 
 /// The contact forces of every sample (2 w + r per sample) and wheelset 1's position at each, for the filtered
@@ -589,7 +644,7 @@ RunSummary write_results(const Run& run, const SummaryTracker& tracker, H5Writer
   s.wall_seconds = run.elapsed();
   if (h5) {
     const int nw = run.m.num_wheelsets();
-    h5->write("/contact/static_force", run.static_force, {static_cast<hsize_t>(nw), 2}, "N");
+    h5->write("/contact/static_force", run.static_force, {static_cast<hsize_t>(nw), 2}, "N", {"wheelset", "rail"});
     write_summary(*h5, s, nw);
     h5->set_attribute("/", "status", run.status);
     if (run.status == "complete")

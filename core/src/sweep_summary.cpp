@@ -148,10 +148,12 @@ SummaryTable build_sweep_summary(const std::string& dir, const SweepSettings& sw
     }
     t.columns.push_back(std::move(c));
   }
-  auto per_wheel = [&](const char* name, const char* units, std::vector<double> CaseSummary::*member) {
+  auto per_wheel = [&](const char* name, const char* units, std::vector<double> CaseSummary::*member,
+                       const char* note = "") {
     SummaryColumn c;
     c.name = name;
     c.units = units;
+    c.note = note;
     c.per_wheel = true;
     c.values.assign(n * static_cast<std::size_t>(nw) * 2, kNaN);
     for (std::size_t i = 0; i < n; ++i) {
@@ -160,10 +162,11 @@ SummaryTable build_sweep_summary(const std::string& dir, const SweepSettings& sw
     }
     t.columns.push_back(std::move(c));
   };
-  auto one = [&](const char* name, const char* units, double CaseSummary::*member) {
+  auto one = [&](const char* name, const char* units, double CaseSummary::*member, const char* note = "") {
     SummaryColumn c;
     c.name = name;
     c.units = units;
+    c.note = note;
     for (std::size_t i = 0; i < n; ++i) c.values.push_back(sums[i].*member);
     t.columns.push_back(std::move(c));
   };
@@ -178,11 +181,11 @@ SummaryTable build_sweep_summary(const std::string& dir, const SweepSettings& sw
   }
   one("max_rail_displacement", "m", &CaseSummary::max_rail_displacement);
   one("max_pad_force", "N", &CaseSummary::max_pad_force);
-  one("max_pad_force_sleeper", "1 (1-based)", &CaseSummary::max_pad_force_sleeper);
+  one("max_pad_force_sleeper", "1", &CaseSummary::max_pad_force_sleeper, "a sleeper label (1-based)");
   one("max_ballast_force", "N", &CaseSummary::max_ballast_force);
-  one("max_ballast_force_sleeper", "1 (1-based)", &CaseSummary::max_ballast_force_sleeper);
+  one("max_ballast_force_sleeper", "1", &CaseSummary::max_ballast_force_sleeper, "a sleeper label (1-based)");
   per_wheel("loss_of_contact", "s", &CaseSummary::loss_of_contact);
-  per_wheel("in_window", "1 (steps)", &CaseSummary::in_window);
+  per_wheel("in_window", "1", &CaseSummary::in_window, "a count of steps");
   {
     SummaryColumn c;
     c.name = "wall_time";
@@ -253,17 +256,31 @@ void write_sweep_summary(const std::string& dir, const std::string& case_path, c
     std::vector<std::string> order;
     const hsize_t rows = t.rows;
     const hsize_t nw = static_cast<hsize_t>(t.wheelsets);
+    // Dimensions and coordinates (docs/outputs.md): case 1..rows with the case names as its auxiliary coordinate
+    // `name`, wheelset 1..nw (1 = leading), rail "left", "right".
+    auto labels = [](std::size_t n) {
+      std::vector<std::int64_t> v(n);
+      for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<std::int64_t>(i) + 1;
+      return v;
+    };
+    h5.define_coordinate("case", labels(t.rows), "case label: the sweep's cases in the order they run, from 1");
+    h5.define_coordinate("wheelset", labels(t.wheelsets), "wheelset label, 1 = leading");
+    h5.define_coordinate("rail", std::vector<std::string>{"left", "right"},
+                         "rail, seen in the direction of travel (position 0 = left)");
     for (const SummaryColumn& c : t.columns) {
       const std::string path = "/summary/" + c.name;
       order.push_back(c.name);
-      if (c.text) {
-        h5.write_strings(path, c.strings, "");
+      if (c.name == "name" && c.text) {
+        h5.define_auxiliary("case", "name", c.strings, "the case's name (also its file NAME.h5)");
+        h5.add_coordinates("/summary", {"case"});
+      } else if (c.text) {
+        h5.write_strings(path, c.strings, "", {"case"});
       } else if (c.per_wheel) {
-        h5.write(path, c.values, {rows, nw, 2}, c.units);
-        h5.set_attribute(path, "axes", "case, wheelset (0 = leading), rail (0 = left, 1 = right)");
+        h5.write(path, c.values, {rows, nw, 2}, c.units, {"case", "wheelset", "rail"});
       } else {
-        h5.write(path, c.values, {rows}, c.units);
+        h5.write(path, c.values, {rows}, c.units, {"case"});
       }
+      if (!c.note.empty()) h5.set_attribute(path, "units_note", c.note);
     }
     h5.set_attribute("/summary", "columns", order);
     h5.close();

@@ -222,9 +222,16 @@ class Result:
         if not isinstance(group, h5py.Group):
             return {}
         items = {}
+        # the group's coordinates (wheelset, rail, bound and their auxiliaries, docs/outputs.md) are not metrics
+        coordinates = set()
+        for obj in group.values():
+            if isinstance(obj, h5py.Dataset):
+                coordinates.update(str(_attribute_value(obj.attrs.get("coordinates", ""))).split())
+                if obj.attrs.get("CLASS") == b"DIMENSION_SCALE":
+                    coordinates.add(obj.name.rsplit("/", 1)[1])
 
         def visit(name, obj):
-            if isinstance(obj, h5py.Dataset):
+            if isinstance(obj, h5py.Dataset) and name not in coordinates:
                 value = missing_as_nan(name, _read(obj))
                 if isinstance(value, np.ndarray) and value.shape == ():
                     value = value.item()

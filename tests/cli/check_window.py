@@ -10,6 +10,8 @@ import numpy as np
 with h5py.File(sys.argv[1], "r") as f:
     s = f["/summary"]
     for name, d in s.items():
+        if d.dtype.kind not in "fiu":  # the coordinates rail and bound (docs/outputs.md) are names
+            continue
         v = np.asarray(d[()], dtype=float)
         assert not np.isinf(v).any(), f"{name}: +-inf {v}"
     in_window = s["in_window"][()]

@@ -4,6 +4,7 @@
 #include "trackdyn/core/h5_writer.hpp"
 
 #include <hdf5.h>
+#include <hdf5_hl.h>  // H5DS
 #include <unistd.h>
 
 #include <atomic>
@@ -422,4 +423,94 @@ TEST_CASE("a numeric attribute added to a closed file, and replaced", "[unit]") 
   CHECK(read_numeric_attribute(file.path(), "/", "sweep_wall_time") == std::vector<double>{-3.25});
   CHECK(read_string_attribute(file.path(), "/", "status") == "complete");  // the rest of the file is kept
   CHECK_THROWS_AS(trackdyn::core::write_numeric_attribute(file.path() + ".missing", "/", "x", 1.0), OutputError);
+}
+
+// Dimension scales (issue 20): each group gets its own coordinate variables, attached to the axes of its datasets,
+// checked through the HDF5 high-level C API (H5DS), not through the writer.
+TEST_CASE("coordinates are dimension scales of each group, attached to every axis", "[unit]") {
+  TempFile file("dims");
+  {
+    H5Writer w(file.path());
+    w.define_record("time", "s", "sample times");
+    w.define_coordinate("sleeper", std::vector<std::int64_t>{1, 2, 3}, "sleeper label");
+    w.define_auxiliary("sleeper", "x", {0.3, 0.9, 1.5}, "m", "sleeper position");
+    w.define_coordinate("rail", std::vector<std::string>{"left", "right"}, "rail");
+    const int f = w.create_series("/a/f", {3, 2}, "N", {"sleeper", "rail"});
+    const int g = w.create_series("/b/g", {}, "m");
+    w.write("/c/fixed", std::vector<double>{1, 2, 3}, "m", {"sleeper"});
+    for (int k = 0; k < 4; ++k) {
+      w.append_record(0.5 * k);
+      std::vector<double> row(6, k);
+      w.append(f, row.data());
+      const double v = 10.0 + k;
+      w.append(g, &v);
+    }
+    // a group's record coordinate is made before the first sample, or not at all
+    CHECK_THROWS_AS(w.create_series("/late/h", {}, "m"), OutputError);
+    w.close();
+  }
+  CHECK(read_dataset(file.path(), "/a/time") == std::vector<double>{0, 0.5, 1.0, 1.5});
+  CHECK(read_dataset(file.path(), "/b/time") == std::vector<double>{0, 0.5, 1.0, 1.5});
+  CHECK(read_dataset(file.path(), "/a/sleeper") == std::vector<double>{1, 2, 3});
+  CHECK(read_dataset(file.path(), "/c/sleeper") == std::vector<double>{1, 2, 3});
+  CHECK(read_dataset(file.path(), "/a/x") == std::vector<double>{0.3, 0.9, 1.5});
+  CHECK(read_strings(file.path(), "/a/rail") == std::vector<std::string>{"left", "right"});
+  CHECK(read_string_attribute(file.path(), "/a/f", "coordinates") == "x");
+  CHECK(read_string_attribute(file.path(), "/a/x", "units") == "m");
+  CHECK_FALSE(trackdyn::core::h5_object_exists(file.path(), "/c/time"));  // no series in /c
+  CHECK_FALSE(trackdyn::core::h5_object_exists(file.path(), "/b/sleeper"));
+
+  const hid_t h = H5Fopen(file.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  auto attached = [&](const char* dataset, const char* scale, unsigned axis) {
+    const hid_t d = H5Dopen2(h, dataset, H5P_DEFAULT);
+    const hid_t s = H5Dopen2(h, scale, H5P_DEFAULT);
+    const bool yes = H5DSis_scale(s) > 0 && H5DSis_attached(d, s, axis) > 0;
+    H5Dclose(s);
+    H5Dclose(d);
+    return yes;
+  };
+  CHECK(attached("/a/f", "/a/time", 0));
+  CHECK(attached("/a/f", "/a/sleeper", 1));
+  CHECK(attached("/a/f", "/a/rail", 2));
+  CHECK_FALSE(attached("/a/f", "/a/sleeper", 2));
+  CHECK(attached("/b/g", "/b/time", 0));
+  CHECK(attached("/a/x", "/a/sleeper", 0));
+  CHECK(attached("/c/fixed", "/c/sleeper", 0));
+  H5Fclose(h);
+}
+
+TEST_CASE("omit leaves datasets out and lists them, keep_every keeps every n-th row with its time", "[unit]") {
+  TempFile file("select");
+  {
+    H5Writer w(file.path());
+    w.omit({"/gone", "/a/b"});
+    w.keep_every("/slow", 3);
+    w.define_record("time", "s", "");
+    const int kept = w.create_series("/a/c", {}, "m");
+    const int dropped = w.create_series("/a/b", {}, "m");
+    const int slow = w.create_series("/slow/d", {}, "N");
+    w.write("/gone/x", std::vector<double>{1, 2}, "m");
+    w.write_string("/gone/deeper/text", "abc");
+    w.set_attribute("/a/b", "meaning", "ignored with its dataset");
+    w.add_coordinates("/gone", {"time"});
+    for (int k = 0; k < 7; ++k) {
+      w.append_record(k);
+      const double v = k;
+      w.append(kept, &v);
+      w.append(dropped, &v);
+      w.append(slow, &v);
+    }
+    CHECK(w.series_rows(kept) == 7);
+    CHECK(w.series_rows(slow) == 3);
+    w.close();
+  }
+  CHECK(read_dataset(file.path(), "/a/c") == std::vector<double>{0, 1, 2, 3, 4, 5, 6});
+  CHECK(read_dataset(file.path(), "/a/time") == std::vector<double>{0, 1, 2, 3, 4, 5, 6});
+  CHECK(read_dataset(file.path(), "/slow/time") == std::vector<double>{0, 3, 6});
+  CHECK(read_dataset(file.path(), "/slow/d") == std::vector<double>{0, 3, 6});
+  CHECK_FALSE(trackdyn::core::h5_object_exists(file.path(), "/a/b"));
+  CHECK_FALSE(trackdyn::core::h5_object_exists(file.path(), "/gone"));
+  const hid_t h = H5Fopen(file.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  CHECK(H5Aexists(h, "omitted") > 0);
+  H5Fclose(h);
 }

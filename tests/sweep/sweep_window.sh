@@ -32,6 +32,6 @@ text = open(sys.argv[2]).read()
 assert "inf" not in text, text
 header, first = text.splitlines()[:2]
 cells = dict(zip(header.split(","), first.split(",")))
-assert cells["max_force.w1.r0 [N]"] == "" and cells["in_window.w1.r0 [1 (steps)]"] == "0", cells
+assert cells["max_force.w1.r0 [N]"] == "" and cells["in_window.w1.r0 [1]"] == "0", cells
 print("sweep_window: ok")
 PY

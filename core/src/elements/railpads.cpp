@@ -159,6 +159,7 @@ class Railpads final : public Element {
   PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
     const auto n = static_cast<hsize_t>(m.num_sleepers());  // per sleeper and rail
     return std::make_unique<WorkspaceSeries>(h5, "/rail/pad_force", std::vector<hsize_t>{n, 2}, "N",
+                                             Dims{"sleeper", "rail"},
                                              &Workspace::pad_force);
   }
 

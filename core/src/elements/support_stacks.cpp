@@ -147,6 +147,7 @@ class SupportStacks final : public Element {
   PartOutputPtr open_output(const Model& m, H5Writer& h5) const override {
     const auto n = static_cast<hsize_t>(m.num_sleepers());  // per sleeper
     return std::make_unique<WorkspaceSeries>(h5, "/sleeper/ballast_force", std::vector<hsize_t>{n}, "N",
+                                             Dims{"sleeper"},
                                              &Workspace::ballast_force);
   }
 

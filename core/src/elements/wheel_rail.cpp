@@ -220,6 +220,7 @@ class WheelRailContacts final : public Element {
     if (m.num_wheelsets() == 0) return nullptr;
     const auto n = static_cast<hsize_t>(m.num_wheelsets());  // per wheelset and rail
     return std::make_unique<WorkspaceSeries>(h5, "/contact/force", std::vector<hsize_t>{n, 2}, "N",
+                                             Dims{"wheelset", "rail"},
                                              &Workspace::contact_force);
   }
 

@@ -22,10 +22,10 @@ class RailsOutput final : public PartOutput {
     const hsize_t nw = static_cast<hsize_t>(m.num_wheelsets());
     const hsize_t ns = static_cast<hsize_t>(m.num_sleepers());
     if (nw > 0) {  // (the track alone has no wheels)
-      under_wheel_ = h5.create_series("/rail/displacement_under_wheel", {nw, 2}, "m");
-      moment_ = h5.create_series("/rail/bending_moment_under_wheel", {nw, 2}, "N m");
+      under_wheel_ = h5.create_series("/rail/displacement_under_wheel", {nw, 2}, "m", {"wheelset", "rail"});
+      moment_ = h5.create_series("/rail/bending_moment_under_wheel", {nw, 2}, "N m", {"wheelset", "rail"});
     }
-    seat_ = h5.create_series("/rail/seat_displacement", {ns, 2}, "m");
+    seat_ = h5.create_series("/rail/seat_displacement", {ns, 2}, "m", {"sleeper", "rail"});
     scratch_fill(buf_, std::max<std::size_t>(2 * ns, 2 * nw) + 1);
     scratch_fill(d2w_, m.rail.size());
   }

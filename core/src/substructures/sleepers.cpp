@@ -23,9 +23,13 @@ class SleepersOutput final : public PartOutput {
  public:
   SleepersOutput(const Model& m, H5Writer& h5) : h5_(h5) {
     const hsize_t ns = static_cast<hsize_t>(m.num_sleepers());
-    displacement_ = h5.create_series("/sleeper/displacement", {ns, 2}, "m");
-    acceleration_ = h5.create_series("/sleeper/acceleration", {ns, 2}, "m/s^2");
-    moment_ = h5.create_series("/sleeper/bending_moment", {ns, 3}, "N m");
+    displacement_ = h5.create_series("/sleeper/displacement", {ns, 2}, "m", {"sleeper", "rail"});
+    acceleration_ = h5.create_series("/sleeper/acceleration", {ns, 2}, "m/s^2", {"sleeper", "rail"});
+    // E I psi' (psi: the cross-section's rotation) at the sleeper type's three moment rows (model_builder.cpp)
+    h5.define_coordinate("point", std::vector<std::string>{"left_seat", "centre", "right_seat"},
+                         "where on the sleeper: under the left rail seat, at the centre, under the right one");
+    moment_ = h5.create_series("/sleeper/bending_moment", {ns, 3}, "N m", {"sleeper", "point"});
+    h5.set_attribute("/sleeper/bending_moment", "meaning", "E I psi' of a beam sleeper; 0 for a rigid one");
     scratch_fill(buf_, 3 * static_cast<std::size_t>(ns) + 1);
   }
   void record(const Model& m, const Scenario&, double, const State& x, const State& dxdt,

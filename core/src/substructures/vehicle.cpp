@@ -10,27 +10,59 @@ namespace trackdyn::core {
 
 namespace {
 
-/// /vehicle/position (the leading wheelset's x), /vehicle/displacement and /vehicle/velocity (its coordinates, named
-/// by /vehicle/dof_names).
+/// /vehicle/position (the leading wheelset's x; in a static analysis it is the record coordinate itself),
+/// /vehicle/displacement and /vehicle/rotation (its coordinates by unit: m and rad, named by the coordinates
+/// translation_dof and rotation_dof) and their rates /vehicle/velocity and /vehicle/angular_velocity.
 class VehicleOutput final : public PartOutput {
  public:
   VehicleOutput(const Model& m, H5Writer& h5) : h5_(h5) {
-    const hsize_t nd = static_cast<hsize_t>(m.layout.n_vehicle());
-    position_ = h5.create_series("/vehicle/position", {}, "m");
-    displacement_ = h5.create_series("/vehicle/displacement", {nd}, "m or rad (see dof_names)");
-    velocity_ = h5.create_series("/vehicle/velocity", {nd}, "m/s or rad/s (see dof_names)");
+    const std::vector<std::string>& names = m.vehicle->dof_names();
+    std::vector<std::string> translation, rotation;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const bool rotates = ends_with(names[i], ".pitch") || ends_with(names[i], ".roll");
+      (rotates ? rotation : translation).push_back(names[i]);
+      (rotates ? rotation_dofs_ : translation_dofs_).push_back(static_cast<int>(i));
+    }
+    if (h5.record_dimension() != "position") position_ = h5.create_series("/vehicle/position", {}, "m");
+    h5.define_coordinate("translation_dof", translation, "vehicle coordinate (body.bounce): a translation");
+    displacement_ = h5.create_series("/vehicle/displacement", {translation.size()}, "m", {"translation_dof"});
+    velocity_ = h5.create_series("/vehicle/velocity", {translation.size()}, "m/s", {"translation_dof"});
+    if (!rotation.empty()) {
+      h5.define_coordinate("rotation_dof", rotation, "vehicle coordinate (body.pitch, body.roll): a rotation");
+      rotation_ = h5.create_series("/vehicle/rotation", {rotation.size()}, "rad", {"rotation_dof"});
+      rotation_velocity_ = h5.create_series("/vehicle/angular_velocity", {rotation.size()}, "rad/s",
+                                            {"rotation_dof"});
+    }
+    buf_.resize(names.size() + 1);
   }
   void record(const Model& m, const Scenario& s, double t, const State& x, const State&,
               const Workspace&) override {
-    const double position = s.wheelset_position(m, 0, t);
-    h5_.append(position_, &position);
-    h5_.append(displacement_, x.data() + m.layout.vehicle_q());
-    h5_.append(velocity_, x.data() + m.layout.vehicle_v());
+    if (position_ >= 0) {
+      const double position = s.wheelset_position(m, 0, t);
+      h5_.append(position_, &position);
+    }
+    const StateLayout& L = m.layout;
+    append(displacement_, x, L.vehicle_q(), translation_dofs_);
+    append(velocity_, x, L.vehicle_v(), translation_dofs_);
+    if (rotation_ >= 0) {
+      append(rotation_, x, L.vehicle_q(), rotation_dofs_);
+      append(rotation_velocity_, x, L.vehicle_v(), rotation_dofs_);
+    }
   }
 
  private:
+  static bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  }
+  void append(int series, const State& x, int offset, const std::vector<int>& dofs) {
+    for (std::size_t k = 0; k < dofs.size(); ++k) buf_[k] = x[offset + dofs[k]];
+    h5_.append(series, buf_.data());
+  }
+
   H5Writer& h5_;
-  int position_ = -1, displacement_ = -1, velocity_ = -1;
+  int position_ = -1, displacement_ = -1, velocity_ = -1, rotation_ = -1, rotation_velocity_ = -1;
+  std::vector<int> translation_dofs_, rotation_dofs_;  ///< each dataset's columns: positions in the vehicle block
+  std::vector<double> buf_;
 };
 
 class Vehicle final : public Substructure {

@@ -289,6 +289,20 @@ struct SummarySettings {
   std::optional<double> lowpass;       ///< [Hz], > 0; nullopt = none
 };
 
+/// [output]: which datasets a run file holds and how often the series are sampled (docs/outputs.md "Output
+/// selection"); the default is every dataset at simulation.output_rate.
+struct OutputSettings {
+  /// Datasets and groups left out (paths of output_catalog.hpp, or /probes/NAME[/...]), in file order.
+  std::vector<std::string> omit;
+  /// Groups of time series sampled every `every` samples of simulation.output_rate (a rate that divides it).
+  struct Rate {
+    std::string group;
+    double rate = 0.0;  ///< [Hz], > 0, output_rate / rate a whole number
+    int every = 1;
+  };
+  std::vector<Rate> rates;
+};
+
 /// [sweep]: grid keys and variants in file order. Values are TOML value text (e.g. "\"100 km/h\"",
 /// "10") for apply_override(); "\"none\"" deletes.
 struct SweepSettings {
@@ -323,6 +337,7 @@ struct Case {
   std::vector<Irregularity> irregularities;
   std::vector<WheelDefect> wheel_defects;
   SummarySettings summary;
+  OutputSettings output;
   SweepSettings sweep;
 };
 

@@ -8,11 +8,16 @@
 #include <H5Ipublic.h>  // hid_t, hsize_t
 
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace trackdyn::core {
+
+/// The dimension names of a dataset's axes (docs/outputs.md "Dimensions and coordinates"), one per axis.
+using Dims = std::vector<std::string>;
 
 class H5Writer {
  public:
@@ -46,28 +51,74 @@ class H5Writer {
 
   /// A fixed dataset of shape `shape` (row-major data, product(shape) values; an empty shape is a scalar) with
   /// a `units` attribute; parent groups are created. Small datasets are stored contiguously.
+  ///
+  /// `dims` (one name per axis, or none) names the axes: each is a coordinate defined on this writer
+  /// (define_coordinate ...), written into the dataset's group as an HDF5 dimension scale the first time a dataset
+  /// of that group uses it, and attached to the axis (H5DS from hdf5_hl), so that netCDF readers (h5netcdf, xarray)
+  /// see named dimensions and coordinates. A dimension's auxiliary coordinates (e.g. `x` of `sleeper`) go into
+  /// the group too and are listed in the dataset's `coordinates` attribute (CF conventions).
   void write(const std::string& path, const double* data, const std::vector<hsize_t>& shape,
-             const std::string& units);
+             const std::string& units, const Dims& dims = {});
   void write(const std::string& path, const std::vector<double>& data, const std::vector<hsize_t>& shape,
-             const std::string& units);
+             const std::string& units, const Dims& dims = {});
   /// A 1-D dataset of shape {values.size()}.
-  void write(const std::string& path, const std::vector<double>& values, const std::string& units);
+  void write(const std::string& path, const std::vector<double>& values, const std::string& units,
+             const Dims& dims = {});
   /// A scalar dataset.
   void write(const std::string& path, double value, const std::string& units);
   /// Integer data (indices, counts), stored as 64-bit signed integers, with a `units` attribute ("1" or "-").
   void write(const std::string& path, const std::int64_t* data, const std::vector<hsize_t>& shape,
-             const std::string& units);
+             const std::string& units, const Dims& dims = {});
   /// A 1-D dataset of variable-length UTF-8 strings (dof names, sweep keys). Its `units` attribute (docs/outputs.md:
   /// every dataset has one) is `units`, empty by default for names.
   void write_strings(const std::string& path, const std::vector<std::string>& values,
-                     const std::string& units = "");
+                     const std::string& units = "", const Dims& dims = {});
   /// A scalar variable-length UTF-8 string dataset (e.g. the case text), with a `units` attribute as above.
   void write_string(const std::string& path, const std::string& value, const std::string& units = "");
 
   /// A time series `path` of shape {n, sample_shape...}, n growing by append(). Chunks hold about 64 KiB of
   /// whole rows; compression is shuffle + deflate level 4. Returns the handle for append(). Every entry of
   /// sample_shape must be > 0.
-  int create_series(const std::string& path, const std::vector<hsize_t>& sample_shape, const std::string& units);
+  /// `dims` names the sample axes as in write(), the first axis being the record dimension (define_record);
+  /// without a record dimension (a writer used without coordinates, e.g. by a test) no axis is named.
+  int create_series(const std::string& path, const std::vector<hsize_t>& sample_shape, const std::string& units,
+                    const Dims& dims = {});
+
+  // Coordinates: what a dimension name means. Each is written, the first time a dataset of a group uses the
+  // dimension, as that group's own dataset GROUP/NAME (a dimension scale), so every group opens alone.
+  /// Integer labels (sleeper 1..ns, wheelset 1..nw, ...), units "1".
+  void define_coordinate(const std::string& dim, const std::vector<std::int64_t>& labels,
+                         const std::string& meaning);
+  /// String labels (rail "left", "right"; dof names).
+  void define_coordinate(const std::string& dim, const std::vector<std::string>& names, const std::string& meaning);
+  /// A non-index coordinate `name` over `dim` (e.g. `x` [m] of `sleeper`), written beside every dataset that uses
+  /// `dim` and named in its `coordinates` attribute.
+  void define_auxiliary(const std::string& dim, const std::string& name, const std::vector<double>& values,
+                        const std::string& units, const std::string& meaning);
+  /// A non-index string coordinate (e.g. `name` of `case` in a sweep's summary.h5).
+  void define_auxiliary(const std::string& dim, const std::string& name, const std::vector<std::string>& names,
+                        const std::string& meaning);
+  /// The dimension of the series' first axis (`time` [s] of a dynamic run, `position` [m] of a static one): each
+  /// group's copy grows with append_record(), and every copy is made before the first append_record (a series
+  /// makes its group's; add_coordinates another's), so that appending never allocates.
+  void define_record(const std::string& dim, const std::string& units, const std::string& meaning);
+  /// The record dimension's name; empty before define_record.
+  const std::string& record_dimension() const { return record_.dim; }
+  /// Appends the next sample's value of the record coordinate (to every group's copy).
+  void append_record(double value);
+  /// Writes the coordinates `dims` into `group` without a dataset that uses them (e.g. /time at the root).
+  void add_coordinates(const std::string& group, const Dims& dims);
+  // Output selection (the case's [output], docs/outputs.md "Output selection"); both before the datasets are made.
+  /// Leaves out every dataset at or under these paths: write() and create_series() of such a path write nothing
+  /// (the series' append does nothing), set_attribute() on it nothing. close() lists the datasets left out in the
+  /// root attribute `omitted`.
+  void omit(const std::vector<std::string>& paths);
+  /// Keeps every `every`-th row (rows 0, every, 2 every, ...) of the series in `group` and below, the group's copy
+  /// of the record coordinate included.
+  void keep_every(const std::string& group, int every);
+  /// The datasets left out so far, in the order they were asked for.
+  const std::vector<std::string>& omitted() const { return omitted_; }
+
   /// Appends one row (product(sample_shape) values, row-major). Rows are buffered and written one chunk's worth
   /// at a time, so a full block is one aligned chunk; no allocation after create_series.
   void append(int series, const double* sample);
@@ -93,9 +144,37 @@ class H5Writer {
     hsize_t written_rows = 0;     ///< rows already in the file
     hsize_t buffered_rows = 0;    ///< rows waiting in buffer
     std::vector<double> buffer;   ///< block_rows × sample_size, allocated once
+    bool omitted = false;         ///< left out ([output] omit): append does nothing
+    int every = 1;                ///< keeps rows 0, every, 2 every, ... ([output] rate)
+    int skipped = 0;              ///< rows passed over since the last kept one
+  };
+
+  struct Coordinate {
+    enum class Kind { labels, names } kind = Kind::labels;
+    std::vector<std::int64_t> labels;
+    std::vector<std::string> names;
+    std::string meaning;
+    struct Auxiliary {
+      std::string name, units, meaning;
+      std::vector<double> values;
+      std::vector<std::string> names;  ///< a string coordinate (then values is empty)
+      bool text = false;
+    };
+    std::vector<Auxiliary> auxiliaries;
+  };
+  struct Record {
+    std::string dim, units, meaning;
+    std::size_t rows = 0;        ///< values appended so far (every group's copy exists before the first)
+    std::vector<int> series;     ///< each group's copy
   };
 
   void set_int64_attribute(const std::string& object_path, const std::string& name, std::int64_t value);
+  int create_series_unlabelled(const std::string& path, const std::vector<hsize_t>& sample_shape,
+                               const std::string& units);
+  /// Writes GROUP/dim as a dimension scale unless it is there; returns its path.
+  std::string ensure_scale(const std::string& group, const std::string& dim);
+  /// Attaches the scales of `dims` to the axes of dataset `path` (and its auxiliary coordinates).
+  void attach_dims(const std::string& path, const Dims& dims, std::size_t rank);
   void require_open(const char* operation) const;
   void write_block(Series& s);
   void release() noexcept;
@@ -103,6 +182,14 @@ class H5Writer {
   std::string path_;
   hid_t file_ = -1;  ///< the open file, -1 when closed
   std::vector<Series> series_;
+  std::map<std::string, Coordinate> coordinates_;
+  Record record_;
+  std::set<std::string> scales_;  ///< GROUP/dim paths written
+  std::vector<std::string> omit_;  ///< [output] omit: paths left out with everything under them
+  std::vector<std::pair<std::string, int>> every_;  ///< [output] rate: group, keep every n-th row
+  std::vector<std::string> omitted_;               ///< datasets left out so far
+  /// Whether `path` is left out; records a dataset left out in omitted_ when `dataset`.
+  bool left_out(const std::string& path, bool dataset);
 };
 
 // Reader-side helpers (tests, sweep resume). Each opens `file` read-only and throws OutputError with the file,

@@ -28,12 +28,12 @@ class PartOutput {
 using PartOutputPtr = std::unique_ptr<PartOutput>;
 
 /// The output of one workspace buffer stored as it is at every sample (the pads', contacts' and bed forces): a
-/// series `path` of the given sample shape and units, one row of ws.*field per sample.
+/// series `path` of the given sample shape, units and dimension names, one row of ws.*field per sample.
 class WorkspaceSeries final : public PartOutput {
  public:
   WorkspaceSeries(H5Writer& h5, const std::string& path, const std::vector<hsize_t>& shape, const std::string& units,
-                  Eigen::VectorXd Workspace::*field)
-      : h5_(h5), series_(h5.create_series(path, shape, units)), field_(field) {}
+                  const Dims& dims, Eigen::VectorXd Workspace::*field)
+      : h5_(h5), series_(h5.create_series(path, shape, units, dims)), field_(field) {}
   void record(const Model& m, const Scenario& s, double t, const State& x, const State& dxdt,
               const Workspace& ws) override;
 

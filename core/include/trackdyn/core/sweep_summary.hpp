@@ -12,8 +12,8 @@
 //   static_force, max_force, min_force  [N]        per wheelset and rail
 //   overload, unload                    [1]        max/static, min/static per wheelset and rail
 //   max_force_filtered, min_force_filtered [N]     per wheelset and rail; only when some case has summary.lowpass
-//   max_rail_displacement [m], max_pad_force [N], max_pad_force_sleeper [1 (1-based)],
-//   max_ballast_force [N], max_ballast_force_sleeper [1 (1-based)]
+//   max_rail_displacement [m], max_pad_force [N], max_pad_force_sleeper [1: a label],
+//   max_ballast_force [N], max_ballast_force_sleeper [1: a label]
 //   loss_of_contact [s]                            per wheelset and rail
 //   wall_time [s]                                  elapsed time of the case's run (kept from the run that made it)
 //   status                                         complete | failed | partial | not run
@@ -36,6 +36,7 @@ struct SummaryColumn {
   std::vector<std::string> strings;  ///< text columns: one per row
   std::vector<double> values;        ///< numeric columns: rows × wheelsets × 2 (per_wheel) or rows
   bool per_wheel = false;            ///< values are rows × wheelsets × 2
+  std::string note;                  ///< the HDF5 `units_note` (what a "1" counts), "" for none
 };
 
 struct SummaryTable {
