@@ -51,6 +51,14 @@ def run_file(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
+def selected_file(tmp_path_factory):
+    """small.toml run with [output] omit = the group /rail and /sleeper/ballast_force (docs/outputs.md)."""
+    path = tmp_path_factory.mktemp("selected") / "selected.h5"
+    _run("run", SMALL_CASE, "-o", path, "--set", 'output.omit=["/rail", "/sleeper/ballast_force"]')
+    return path
+
+
+@pytest.fixture(scope="session")
 def receptance_file(tmp_path_factory):
     """The receptance of small.toml over sleeper 6 (x = 0.3 m + 5 x 0.6 m) at 50, 100, ..., 300 Hz, as
     ``trackdyn receptance -o`` writes it."""

@@ -34,7 +34,7 @@ def test_get_returns_the_stored_values_and_units(run_file):
         force, units = r.get("contact/force")   # leading slash optional
         assert units == "N"
         np.testing.assert_array_equal(force, raw(run_file, "/contact/force"))
-        names, _ = r.get("/vehicle/dof_names")
+        names, _ = r.get("/vehicle/translation_dof")
         assert all(isinstance(n, str) for n in names) and any("wheelset1" in n for n in names)
         assert "/contact/force" in r and "/contact/force" in r.datasets()
 
@@ -112,6 +112,17 @@ def test_track_from_the_file(run_file):
     assert track.section_of(13).name == "slab" and track.section("slab").label == 2
     with pytest.raises(ValueError, match="sleepers are numbered from 1"):
         track.x_of(0)
+
+
+def test_track_datasets_agree_with_the_resolved_case(run_file):
+    # two sources in one file: /track's datasets (what Result.track reads) and the resolved case's TOML
+    with trackdyn.open(run_file) as r:
+        x = r.get("/track/x")[0]
+        from_datasets = r.track
+        from_case = trackdyn.Track.from_resolved_case(r, x)
+    assert from_datasets.sections == from_case.sections
+    assert from_datasets.voids == from_case.voids
+    np.testing.assert_array_equal(from_datasets.x, raw(run_file, "/sleeper/x"))
 
 
 def test_summary(run_file):
@@ -201,6 +212,17 @@ def test_to_xarray_of_a_static_analysis_has_position(tmp_path):
     k, w, rail = 17, 3, 1
     assert contact["force"].sel(wheelset=w + 1, rail="right")[k] == force_formula(k, w, rail)
     assert "position" not in vehicle.data_vars and vehicle["wheelset_offset"].dims == ("wheelset",)
+
+
+def test_an_omitted_dataset_of_a_real_file_names_the_key(selected_file):
+    with trackdyn.open(selected_file) as r:
+        assert "/sleeper/ballast_force" in r.omitted and "/rail/pad_force" in r.omitted
+        with pytest.raises(trackdyn.OmittedError, match=r"'/sleeper/ballast_force' was left out .* output\.omit"):
+            r.sleeper_forces()
+        with pytest.raises(trackdyn.OmittedError, match=r"group '/rail' was left out .* output\.omit"):
+            r.to_xarray("rail")
+        assert "/rail" not in r.to_xarray()    # every group the file has, none that it has not
+        np.testing.assert_array_equal(r.contact_force(1, "left")[1], raw(selected_file, "/contact/force")[:, 0, 0])
 
 
 def test_an_omitted_dataset_names_the_output_selection(tmp_path):

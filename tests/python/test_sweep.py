@@ -82,10 +82,13 @@ def test_open_sweep_errors(tmp_path):
         trackdyn.open_sweep(tmp_path)
 
 
-def test_sweep_to_xarray_needs_dimension_scales(sweep_dir, tmp_path):
-    # today's summary.h5 names no axis (no dimension scales): a SchemaError that says so, not h5netcdf's message
-    with pytest.raises(trackdyn.SchemaError, match="no dimension scales"):
-        trackdyn.open_sweep(sweep_dir).to_xarray()
+def test_sweep_to_xarray(sweep_dir, tmp_path):
+    ds = trackdyn.open_sweep(sweep_dir).to_xarray()
+    assert list(ds["case"].values) == [1, 2, 3, 4, 5, 6]
+    assert list(ds["name"].values) == [n.decode() for n in summary(sweep_dir, "name")]
+    assert ds["max_force"].dims == ("case", "wheelset", "rail") and ds["max_force"].attrs["units"] == "N"
+    np.testing.assert_array_equal(ds["max_force"].sel(wheelset=2, rail="right").values,
+                                  summary(sweep_dir, "max_force")[:, 1, 1])
     csv_only = tmp_path / "csv_only"
     csv_only.mkdir()
     shutil.copy(sweep_dir / "summary.csv", csv_only / "summary.csv")
