@@ -1,4 +1,5 @@
-"""Soak test of `trackdyn sweep` (issue 9 "Soak"); run through scripts/soak.sh with /usr/bin/python3.
+"""Soak test of `trackdyn sweep` (issue 9 "Soak"); run through scripts/soak.sh, with the repository's .venv python
+(which has the package).
 
 It runs a reference sweep of a tiny case (6 cases, each a fraction of a second) without interruption, then rounds of
 the same sweep into fresh folders: during each launch, signals (SIGINT, SIGTERM or SIGKILL, to one of the children

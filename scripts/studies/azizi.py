@@ -2,7 +2,7 @@
 """Study 3: Azizi, Shahravi & Zakeri: unsupported sleepers and speed under an ER24PC Bo-Bo locomotive on
 wooden-sleeper track with U33 rail (cases/studies/azizi/; VALIDATION.md "Study 3").
 
-    /usr/bin/python3 scripts/studies/azizi.py [--out out/studies/azizi]
+    .venv/bin/python scripts/studies/azizi.py [--out out/studies/azizi]
 
 Runs n = 0..6 consecutive unsupported sleepers (40..39+n) at 10, 30, 50, 70, 90 and 110 km/h (42 runs), then
 writes results.csv / results.json and the figures into the output folder:

@@ -2,7 +2,7 @@
 """Study 4: Gorai, Saha et al.: bridge - embankment - bridge with ten poorly supported sleepers before the second
 bridge (cases/studies/gorai/; VALIDATION.md "Study 4").
 
-    /usr/bin/python3 scripts/studies/gorai.py [--out out/studies/gorai]
+    .venv/bin/python scripts/studies/gorai.py [--out out/studies/gorai]
 
 Three vehicles at their speeds (two-coach semi-high-speed train 220 km/h, LHB coach 160 km/h, BOXN wagon
 120 km/h), each on the well-supported track and with voids of 2 and 4 mm under sleepers 151..160 (9 runs).

@@ -2,7 +2,7 @@
 """Study 1: Insa, Salvador, Inarejos & Roda (2012), USP in an embankment - transition - structure zone under a
 Talgo 350 power head (cases/studies/insa/insa2012.toml; see VALIDATION.md "Study 1").
 
-    /usr/bin/python3 scripts/studies/insa.py [--out out/studies/insa] [--quick]
+    .venv/bin/python scripts/studies/insa.py [--out out/studies/insa] [--quick]
 
 Runs every design at 100..300 km/h every 25 km/h (two runs at a time; complete runs are reused), then writes
 into the output folder: contact force of the first axle against sleeper number at 100, 200 and 300 km/h,

@@ -2,7 +2,7 @@
 """Study 2: Lundqvist & Dahlberg (SUPERTRACK): hanging sleepers and a track stiffness transition under a loaded
 wheelset (cases/studies/lundqvist/; see VALIDATION.md "Study 2").
 
-    /usr/bin/python3 scripts/studies/lundqvist.py [--out out/studies/lundqvist]
+    .venv/bin/python scripts/studies/lundqvist.py [--out out/studies/lundqvist]
 
 Hanging sleepers: sleeper 20 (x = 12.65 m) with a gap of 0.5 or 1 mm at 90 m/s, 1 mm also at 30 and 60 m/s,
 and two (20, 21) and three (20..22) hanging sleepers with 1 mm at 90 m/s, each against the same track without

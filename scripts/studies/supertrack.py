@@ -2,7 +2,7 @@
 """Study 5: SUPERTRACK validation: a six-axle locomotive advanced one sleeper at a time (static) and one loaded
 wheelset at 200 km/h (cases/studies/supertrack/; VALIDATION.md "Study 5").
 
-    /usr/bin/python3 scripts/studies/supertrack.py [--out out/studies/supertrack] [--calibrate]
+    .venv/bin/python scripts/studies/supertrack.py [--out out/studies/supertrack] [--calibrate]
 
 Recomputes the support stiffness from the track bed layers (see track.toml: layers in series under a 2:1
 load-spread area per sleeper) and checks it against track.toml; checks that the pad stiffness in track.toml
