@@ -1,4 +1,5 @@
-"""Soak test of `trackdyn sweep` (issue 9 "Soak"); run through scripts/soak.sh with /usr/bin/python3.
+"""Soak test of `trackdyn sweep` (issue 9 "Soak"); run through scripts/soak.sh, with the repository's .venv python
+(which has the package).
 
 It runs a reference sweep of a tiny case (6 cases, each a fraction of a second) without interruption, then rounds of
 the same sweep into fresh folders: during each launch, signals (SIGINT, SIGTERM or SIGKILL, to one of the children
@@ -31,9 +32,9 @@ import time
 import h5py
 import numpy as np
 
+from trackdyn.table import read_summary_table
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from trackdyn.table import read_summary_table  # noqa: E402
 
 # Provenance: differs between two runs of one case by design. The sweep adds its child's wall time; run files carry
 # no clock time or host (checked: the comparison below fails on any other difference).

@@ -2,7 +2,7 @@
 """Study 5: SUPERTRACK validation: a six-axle locomotive advanced one sleeper at a time (static) and one loaded
 wheelset at 200 km/h (cases/studies/supertrack/; VALIDATION.md "Study 5").
 
-    /usr/bin/python3 scripts/studies/supertrack.py [--out out/studies/supertrack] [--calibrate]
+    .venv/bin/python scripts/studies/supertrack.py [--out out/studies/supertrack] [--calibrate]
 
 Recomputes the support stiffness from the track bed layers (see track.toml: layers in series under a 2:1
 load-spread area per sleeper) and checks it against track.toml; checks that the pad stiffness in track.toml
@@ -212,7 +212,7 @@ def plots(out, static, dyn, rows, failed):
     run = next((r for v, r in zip(SPEEDS, dyn) if v == 200 and r.name not in failed), None)
     if run is not None:
         with sc.trackdyn.open(run.output) as r:
-            x, fc = r.contact_force(wheelset=0, rail=0)
+            x, fc = r.contact_force(wheelset=1, rail="left")
             t = r.time
             pad, _ = r.get("/rail/pad_force")
             bal, _ = r.get("/sleeper/ballast_force")

@@ -5,7 +5,7 @@
 set -euo pipefail
 td=$1; src=$2
 export TRACKDYN_SOURCE_DIR=$src
-py=/usr/bin/python3
+py=$src/.venv/bin/python  # the package (sweep_check.py reads through it) as scripts/install_python.sh installed it
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 cd "$work"
 cat > window.toml <<TOML
@@ -32,6 +32,6 @@ text = open(sys.argv[2]).read()
 assert "inf" not in text, text
 header, first = text.splitlines()[:2]
 cells = dict(zip(header.split(","), first.split(",")))
-assert cells["max_force.w1.left [N]"] == "" and cells["in_window.w1.left [1 (steps)]"] == "0", cells
+assert cells["max_force.w1.left [N]"] == "" and cells["in_window.w1.left [1]"] == "0", cells
 print("sweep_window: ok")
 PY

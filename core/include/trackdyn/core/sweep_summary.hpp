@@ -3,7 +3,7 @@
 // written as DIR/summary.h5 (group /summary, one dataset per column with first axis = case, a `units` attribute on
 // each, the column order in the group's `columns` attribute) and DIR/summary.csv (header cells "name [units]";
 // per-wheelset arrays flattened to one column per wheelset and rail). Both are read by
-// scripts/trackdyn/table.py read_summary_table.
+// python/trackdyn/table.py read_summary_table.
 //
 // Columns, in order (w = wheelset 1..nw from the front, r = rail 0 left / 1 right; HDF5: an n × nw × 2 dataset
 // "X", CSV: columns "X.w<w>.r<r>", wheelset slowest):
@@ -12,8 +12,8 @@
 //   static_force, max_force, min_force  [N]        per wheelset and rail
 //   overload, unload                    [1]        max/static, min/static per wheelset and rail
 //   max_force_filtered, min_force_filtered [N]     per wheelset and rail; only when some case has summary.lowpass
-//   max_rail_displacement [m], max_pad_force [N], max_pad_force_sleeper [1 (1-based)],
-//   max_ballast_force [N], max_ballast_force_sleeper [1 (1-based)]
+//   max_rail_displacement [m], max_pad_force [N], max_pad_force_sleeper [1: a label],
+//   max_ballast_force [N], max_ballast_force_sleeper [1: a label]
 //   loss_of_contact [s]                            per wheelset and rail
 //   wall_time [s]                                  elapsed time of the case's run (kept from the run that made it)
 //   status                                         complete | failed | partial | not run
@@ -36,6 +36,7 @@ struct SummaryColumn {
   std::vector<std::string> strings;  ///< text columns: one per row
   std::vector<double> values;        ///< numeric columns: rows × wheelsets × 2 (per_wheel) or rows
   bool per_wheel = false;            ///< values are rows × wheelsets × 2
+  std::string note;                  ///< the HDF5 `units_note` (what a "1" counts), "" for none
 };
 
 struct SummaryTable {
