@@ -271,12 +271,15 @@ int cmd_check(const CaseArgs& a) {
     run["time_step_source"] = step.source;
     run["h_stable_s"] = num(step.h_stable);
     run["h_acc_s"] = num(step.h_acc);
+    run["h_switch_s"] = num(step.h_switch);
     json terms = json::array();
     for (const StepTerm& t : step.terms) terms.push_back({{"what", t.what}, {"frequency_hz", t.frequency}});
     run["time_step_terms"] = terms;
     os << "\nStep: " << c.simulation.time_step * 1e6 << " us, "
-       << (step.automatic ? "auto = min(0.8 h_stable, h_acc), set by " : "") << step.source << "; 0.8 h_stable = "
-       << step.h_stable * 1e6 << " us, h_acc = " << step.h_acc * 1e6 << " us (20 steps per period of";
+       << (step.automatic ? "auto = min(0.8 h_stable, h_switch, h_acc), set by " : "") << step.source << "; 0.8 h_stable = "
+       << step.h_stable * 1e6 << " us, ";
+    if (std::isfinite(step.h_switch)) os << "h_switch = " << step.h_switch * 1e6 << " us, ";
+    os << "h_acc = " << step.h_acc * 1e6 << " us (20 steps per period of";
     if (step.terms.empty()) os << " nothing";
     for (std::size_t i = 0; i < step.terms.size(); ++i)
       os << (i ? ";" : "") << " " << step.terms[i].what << " " << step.terms[i].frequency << " Hz";
@@ -306,8 +309,10 @@ int cmd_check(const CaseArgs& a) {
   }
   // The limit, the eigenvalue and what sets it (core/stability.hpp); h*rho against rk4_limit = h_max*rho is the
   // same verdict as time_step against h_max.
-  os << "\nStability: largest stable rk4 step " << est.h_max * 1e6 << " us (" << kStepMargin
-     << " x the region's limit " << est.h_region * 1e6 << " us, set by the " << est.source << "); time_step "
+  os << "\nStability: largest stable rk4 step " << est.h_max * 1e6 << " us ("
+     << (est.h_switch < est.h_linear ? "the switching bound, below " + std::to_string(kStepMargin).substr(0, 4) + " x"
+                                      : std::to_string(kStepMargin).substr(0, 4) + " x")
+     << " the region's limit " << est.h_region * 1e6 << " us, set by the " << est.source << "); time_step "
      << c.simulation.time_step * 1e6 << " us; |lambda| = " << est.rho << " 1/s, h*|lambda| = " << est.h_rho << " (rk4 region there " << est.h_region * est.rho << "); h*omega_max = " << est.h_omega << "; "
      << est.products << " Jacobian products\n";
   {
@@ -324,6 +329,8 @@ int cmd_check(const CaseArgs& a) {
                       {"h_omega_max", num(est.h_omega)},
                       {"h_max_s", num(est.h_max)},
                       {"h_region_s", num(est.h_region)},
+                      {"h_linear_s", num(est.h_linear)},
+                      {"h_switch_s", num(est.h_switch)},
                       {"lambda_re_per_s", num(est.lambda.real())},
                       {"lambda_im_per_s", num(est.lambda.imag())},
                       {"block", est.block},

@@ -4,6 +4,7 @@
 // starting from the prediction. The estimate is timed (min of 5 calls; of 20 with seconds = 0, which only times
 // it, with one right-hand-side call for scale).
 // Usage: stable_step CASE.toml [seconds]   (default 0.1 s of simulated time per trial run)
+//        stable_step CASE.toml seconds scan K M   (every M-th step of a 1 % scan from the prediction, from the K-th)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +62,20 @@ int main(int argc, char** argv) {
   }
 
   trackdyn::bench::StepTrial trial(m, sc, seconds);
+  if (argc > 5 && std::string(argv[3]) == "scan") {
+    // The deviation is not monotone in h where interface nodes switch (a step may fail and a larger one pass), so
+    // the smallest failing step needs a scan: steps h_max (1 + 0.01 j) for j = k, k + M, k + 2M, ... up to the
+    // region's limit (two processes with M = 2 share the scan).
+    const int k0 = std::atoi(argv[4]), every = std::atoi(argv[5]);
+    for (int j = k0;; j += every) {
+      const double h = est.h_max * (1.0 + 0.01 * j);
+      if (h > 1.005 * est.h_region) break;
+      std::printf("scan %.6g us (%.3f x predicted, %.3f x region): extremes %.3g %% of the static wheel load\n",
+                  h * 1e6, h / est.h_max, h / est.h_region, 100 * trial.deviation(h));
+      std::fflush(stdout);
+    }
+    return 0;
+  }
   if (std::isfinite(est.h_max))
     std::printf("at the predicted step: extremes %.3g %% of the static wheel load from a run at half of it\n",
                 100 * trial.deviation(est.h_max));

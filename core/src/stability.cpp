@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Spectra/GenEigsSolver.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "trackdyn/contact/support.hpp"
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/units.hpp"
 #include "trackdyn/vehicle/statics.hpp"
@@ -45,6 +47,36 @@ double rk4_stable_step(std::complex<double> lambda) {
 }
 
 namespace {
+
+/// The node-switching trial (rk4_switching_step): starts, least steps per start, bisection steps.
+constexpr int kSwitchStarts = 40, kSwitchSteps = 400, kSwitchBisections = 30;
+
+/// Whether rk4 at step h on one support point's node law (contact::evaluate), the sleeper held at z_s = g + 0.1 mm,
+/// fails to reach the closed equilibrium z* = static_node(z_s) from some start: from 3 (z* - g) above the gap (open)
+/// to 0.975 of the way to z*. The law is piecewise linear and homogeneous in z - g, so the verdict does not depend
+/// on the 0.1 mm or on g.
+bool node_held_open(const contact::SupportPoint& p, double h) {
+  const double zs = p.gap + 1e-4;
+  const double zstar = contact::static_node(p, zs);
+  const double span = zstar - p.gap;
+  const auto f = [&](double zn) { return contact::evaluate(p, zs, 0.0, zn).node_rate; };
+  // enough steps for the slower branch to relax by e^-30 (early exits below end most trials in tens of steps)
+  const double slow = std::min(contact::node_rate_constant(p), p.k_usp / p.c_usp);
+  const long steps = kSwitchSteps + std::lround(std::min(1e5, 30.0 / (h * slow)));
+  for (int i = 0; i <= kSwitchStarts; ++i) {
+    double zn = p.gap + span * (-3.0 + 3.975 * i / kSwitchStarts);
+    for (long k = 0; k < steps; ++k) {
+      const double k1 = f(zn), k2 = f(zn + 0.5 * h * k1), k3 = f(zn + 0.5 * h * k2), k4 = f(zn + h * k3);
+      const double dz = h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      zn += dz;
+      if (!std::isfinite(zn) || std::abs(zn - p.gap) > 1e6 * std::abs(span)) return true;
+      if (std::abs(zn - zstar) <= 1e-9 * std::abs(span)) break;  // relaxed (the closed branch is linear)
+      if (std::abs(dz) <= 1e-12 * std::abs(span)) break;         // a fixed point: judged below
+    }
+    if (!(std::abs(zn - zstar) <= 1e-3 * std::abs(span))) return true;
+  }
+  return false;
+}
 
 /// The smallest gap of a bed point closed by this much in the linearisation state [m] (any value well above the
 /// finite-difference perturbation works: the Jacobian is constant on the closed branch).
@@ -137,6 +169,21 @@ std::string format_lambda(std::complex<double> l) {
 }
 
 }  // namespace
+
+double rk4_switching_step(const contact::SupportPoint& p) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!p.node_is_state() || p.bilateral()) return inf;
+  const double closed = contact::node_rate_constant(p), open = p.k_usp / p.c_usp;
+  const double rho = std::max(closed, open);
+  double lo = 0.05 / rho, hi = kRk4RealAxis / rho;
+  if (!node_held_open(p, hi)) return inf;  // the region's own limit on the stiffer branch comes first
+  if (node_held_open(p, lo)) return lo;    // not reached for a valid stack; kept finite
+  for (int it = 0; it < kSwitchBisections; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (node_held_open(p, mid) ? hi : lo) = mid;
+  }
+  return lo;
+}
 
 Linearised linearisation_state(const Model& m, const Scenario& scenario) {
   Linearised lin{scenario, State::Zero(m.layout.size())};
@@ -281,6 +328,36 @@ StabilityEstimate estimate_stability(const Model& m, const Scenario& scenario, d
     e.source = "eigenvalue " + format_lambda(e.lambda) + " 1/s (mostly in block " + e.block +
                (e.element.empty() ? std::string() : "; nearest local estimate: the " + e.element) + ")";
   }
+  e.h_linear = e.h_max;
+  e.linear_source = e.source;
+  // The switching bound of the interface nodes that can open (rk4_switching_step), once per distinct stack.
+  std::vector<std::array<double, 4>> seen;
+  const contact::SupportPoint* limiting = nullptr;
+  for (const SleeperSite& s : m.sleepers)
+    for (std::size_t b = 0; b < s.bed.size(); ++b) {
+      const contact::SupportPoint& p = s.bed[b];
+      if (s.node[b] < 0 || !p.node_is_state() || p.bilateral()) continue;
+      const std::array<double, 4> key{p.k_usp, p.c_usp, p.k_ballast, p.c_ballast};
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+      seen.push_back(key);
+      const double hs = rk4_switching_step(p);
+      if (hs < e.h_switch) {
+        e.h_switch = hs;
+        limiting = &p;
+      }
+    }
+  if (limiting && e.h_switch < e.h_max) {
+    const double closed = contact::node_rate_constant(*limiting);
+    e.h_max = e.h_switch;
+    e.rho = closed;
+    e.lambda = -closed;
+    e.block = "support_nodes";
+    e.element = "USP interface node";
+    e.source = "USP interface node on ballast that can lift (closed rate (k_u + k_b)/(c_u + c_b) = " +
+               three_digits(closed) + " 1/s, open k_u/c_u = " + three_digits(limiting->k_usp / limiting->c_usp) +
+               " 1/s): above h (k_u + k_b)/(c_u + c_b) = " + three_digits(e.h_switch * closed) +
+               " rk4's stages cross the lift-off and hold the node open (docs/model.md §3 \"Integration\")";
+  }
   e.h_rho = h * e.rho;
   e.h_omega = h * e.omega_max;
   return e;
@@ -290,8 +367,9 @@ void require_stable_step(const Case& c, const StabilityEstimate& est) {
   if (c.simulation.analysis != Analysis::dynamic || c.simulation.integrator != Integrator::rk4) return;
   if (c.simulation.time_step <= est.h_max) return;
   throw InputError({{c.path, 0, 0, "simulation.time_step",
-                     "rk4 step too large: " + three_digits(c.simulation.time_step * 1e6) +
-                         " us is beyond rk4's stability region, set by the " + est.source + "; use at most " +
+                     "rk4 step too large: " + three_digits(c.simulation.time_step * 1e6) + " us is beyond rk4's " +
+                         (est.h_switch < est.h_linear ? "switching bound" : "stability region") + ", set by the " +
+                         est.source + "; use at most " +
                          units::format_number(std::floor(est.h_max * 1e8) / 100) + " us"}});
 }
 

@@ -92,13 +92,17 @@ StepChoice choose_time_step(const Case& c, const Model& m, const Scenario& s) {
   const double inf = std::numeric_limits<double>::infinity();
   out.h_acc = top ? 1.0 / (kStepsPerPeriod * top->frequency) : inf;
   StabilityEstimate est = estimate_stability(m, s, c.simulation.time_step);
-  out.h_stable = kStableFraction * est.h_max;
+  out.h_stable = kStableFraction * est.h_linear;
+  out.h_switch = est.h_switch;
   if (!out.automatic) {
     out.h = c.simulation.time_step;
     out.source = "fixed (simulation.time_step)";
+  } else if (out.h_switch < out.h_stable && out.h_switch < out.h_acc) {
+    out.h = floor3(out.h_switch);
+    out.source = "switching: the " + est.source;
   } else if (out.h_stable < out.h_acc) {
     out.h = floor3(out.h_stable);
-    out.source = "stability: 0.8 x the limit set by the " + est.source;
+    out.source = "stability: 0.8 x the limit set by the " + est.linear_source;
   } else if (top) {
     out.h = floor3(out.h_acc);
     out.source = "accuracy: 20 steps per period of the " + top->what + " (" +

@@ -40,12 +40,13 @@ add_test(NAME cli_check_stiffness COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
 set_tests_properties(cli_check_stiffness PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # One step rule for check and run: a step that run refuses is an input error (exit 1) from check too, and run
-# refuses it before writing anything.
+# refuses it before writing anything. On cases/transition.toml the bridge's USP nodes on tensionless ballast set it
+# (the switching bound, docs/model.md §3 "Integration"), below the top rail mode's 144.5 us.
 add_test(NAME cli_step_rule_check_and_run COMMAND sh -c
          "\"$0\" check \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' >/dev/null 2>&1; echo \"check $?\"; \"$0\" run \"$1\" --set 'simulation.time_step=\"200 us\"' --set 'simulation.output_rate=\"5 kHz\"' -o \"$2\" 2>&1; echo \"run $?\"; test -e \"$2\" && echo written || echo 'no file'"
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml ${CMAKE_CURRENT_BINARY_DIR}/step_rule.h5)
 set_tests_properties(cli_step_rule_check_and_run PROPERTIES PASS_REGULAR_EXPRESSION
-  "check 1\n.*simulation.time_step: rk4 step too large: 200 us is beyond rk4's stability region, set by the eigenvalue [-+0-9.e]+ [-+] [0-9.e+]+i 1/s \\(mostly in block rail[01]. nearest local estimate: the highest rail mode\\). use at most [0-9.]+ us\nrun 1\nno file")
+  "check 1\n.*simulation.time_step: rk4 step too large: 200 us is beyond rk4's switching bound, set by the USP interface node on ballast that can lift \\(closed rate [^)]+\\): above h \\(k_u \\+ k_b\\)/\\(c_u \\+ c_b\\) = 1.77 [^;]+; use at most 123.7[0-9]* us\nrun 1\nno file")
 # The same rule where the pad damping (a real eigenvalue) sets the limit, which the former estimate (highest rail
 # mode) missed: check and run both refuse 100 us on the ROSE-like pads and name the damper.
 add_test(NAME cli_step_rule_pad_damping COMMAND sh -c
@@ -114,7 +115,7 @@ add_test(NAME cli_check_auto_step COMMAND sh -c
          "\"$0\" check \"$1\" --set simulation.time_step=auto | grep '^Step:'; \"$0\" check \"$1\" | grep '^Step:'"
          ${td} ${PROJECT_SOURCE_DIR}/cases/transition.toml)
 set_tests_properties(cli_check_auto_step PROPERTIES PASS_REGULAR_EXPRESSION
-  "^Step: [0-9.]+ us, auto = min\\(0.8 h_stable, h_acc\\), set by (stability: 0.8 x the limit set by the [a-z ]+|accuracy: 20 steps per period of the [^;]+); 0.8 h_stable = [0-9.]+ us, h_acc = [0-9.]+ us \\(20 steps per period of contact resonance \\(wheelset 1\\) [0-9.]+ Hz\\)\nStep: 10 us, fixed \\(simulation.time_step\\); ")
+  "^Step: [0-9.]+ us, auto = min\\(0.8 h_stable, h_switch, h_acc\\), set by (stability: 0.8 x the limit set by the .+|accuracy: 20 steps per period of the [^;]+); 0.8 h_stable = [0-9.]+ us, (h_switch = [0-9.]+ us, )?h_acc = [0-9.]+ us \\(20 steps per period of contact resonance \\(wheelset 1\\) [0-9.]+ Hz\\)\nStep: 10 us, fixed \\(simulation.time_step\\); ")
 # sweep --set (its conflict rule and case_hash), sweep --list, sweep --quiet; run's progress and "writing" lines;
 # the JSON outputs.
 foreach(t sweep_set run_progress json_output auto_step)

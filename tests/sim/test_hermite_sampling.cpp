@@ -168,7 +168,7 @@ TEST_CASE("rk4 summary peaks: a pulse shorter than a step is caught at the sampl
   CHECK(std::abs(r.summary.in_window[0] - 1.0 / (v * h)) <= 1.0);
 }
 
-TEST_CASE("time_step = auto: h_auto = min(0.8 h_stable, h_acc), each term named", "[unit]") {
+TEST_CASE("time_step = auto: h_auto = min(0.8 h_stable, h_switch, h_acc), each term named", "[unit]") {
   namespace core = trackdyn::core;
   auto choose = [](const std::string& text) {
     const core::Case c = core::read_case_string(text, "auto");
@@ -180,7 +180,7 @@ TEST_CASE("time_step = auto: h_auto = min(0.8 h_stable, h_acc), each term named"
   {
     const auto [step, est] = choose(base);
     CHECK(step.automatic);
-    CHECK(step.h_stable == Approx(0.8 * est.h_max).epsilon(1e-15));
+    CHECK(step.h_stable == Approx(0.8 * est.h_linear).epsilon(1e-15));
     REQUIRE(step.terms.size() == 1);
     CHECK(step.terms[0].what == "contact resonance (wheelset 1)");
     CHECK(step.h_acc == Approx(1.0 / (20.0 * step.terms[0].frequency)).epsilon(1e-15));

@@ -175,3 +175,49 @@ TEST_CASE("stability: the linearisation state closes every bed point and puts cu
         Approx(m.contact[0].stiffness_at_load(core::kContactOverload * load)));
   fs::remove_all(dir);
 }
+
+TEST_CASE("stability: the switching bound of a USP interface node on ballast that can lift", "[stability]") {
+  // contact/support.hpp's node: closed rate b = (k_u + k_b)/(c_u + c_b), open rate a = k_u/c_u. Values per sleeper
+  // (the law is homogeneous in k and c together, so a bed point's share gives the same bound).
+  auto stack = [](double ku, double cu, double kb, double cb) {
+    trackdyn::contact::SupportPoint p;
+    p.has_usp = true;
+    p.k_usp = ku;
+    p.c_usp = cu;
+    p.k_ballast = kb;
+    p.c_ballast = cb;
+    p.tensionless = true;
+    return p;
+  };
+  // The bridge stack of cases/transition.toml and cases/bench/transition_120.toml: an independent iteration of the
+  // same scalar rk4 map (Python, 41 open starts, 3000 steps each, 25 bisections) gives h b = 1.7676; the full
+  // transition_120 run holds 16 of a bridge sleeper's 20 nodes open at h b = 2.06 (VALIDATION.md "rk4 step limit").
+  const trackdyn::contact::SupportPoint bridge = stack(1e8, 1e4, 9e8, 6e4);
+  const double b = trackdyn::contact::node_rate_constant(bridge);
+  CHECK(core::rk4_switching_step(bridge) * b == Approx(1.7676).margin(2e-3));
+  // Scaled to a bed point's share (1/20): the same bound.
+  CHECK(core::rk4_switching_step(stack(5e6, 5e2, 4.5e7, 3e3)) ==
+        Approx(core::rk4_switching_step(bridge)).epsilon(1e-6));
+  // A bracket on a grid of stacks: no rk4 stage overshoots a relaxation of rate rho while h rho < 1.2956 (the root
+  // of the fourth stage's factor 1 + z + z^2/2 + z^3/4), so no spurious open state can form below that; and no
+  // step beyond the region's reach on the stiffer branch, 2.7853 / max(a, b), is ever returned finite.
+  for (double ku : {1e7, 1e8, 1e9})
+    for (double cu : {1e3, 1e4, 6e4})
+      for (double kb : {1e8, 9e8})
+        for (double cb : {0.0, 1e4, 6e4, 1e5}) {
+          const trackdyn::contact::SupportPoint p = stack(ku, cu, kb, cb);
+          const double rho = std::max(trackdyn::contact::node_rate_constant(p), ku / cu);
+          const double h = core::rk4_switching_step(p);
+          INFO("ku " << ku << " cu " << cu << " kb " << kb << " cb " << cb << ": h rho = " << h * rho);
+          CHECK(h * rho >= 1.2956);
+          if (std::isfinite(h)) CHECK(h * rho <= 2.7853);
+        }
+  // No node that can open: no bound.
+  trackdyn::contact::SupportPoint bilateral = bridge;
+  bilateral.tensionless = false;
+  CHECK(std::isinf(core::rk4_switching_step(bilateral)));
+  trackdyn::contact::SupportPoint plain;
+  plain.k_ballast = 9e8;
+  plain.c_ballast = 6e4;
+  CHECK(std::isinf(core::rk4_switching_step(plain)));
+}

@@ -13,9 +13,11 @@
 // |R(h' lambda)| <= 1 for every 0 < h' <= h (Hairer & Wanner, Solving ODEs II, §IV.2: the region reaches
 // 2.7853 on the negative real axis and 2 sqrt 2 = 2.8284 on the imaginary axis).
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "trackdyn/contact/support.hpp"
 #include "trackdyn/core/case.hpp"
 #include "trackdyn/core/model.hpp"
 #include "trackdyn/core/rhs.hpp"
@@ -37,6 +39,9 @@ inline constexpr double kStepMargin = 0.95;
 /// Hertz tangent grows like F^(1/3): at 2 x it is 1.26 x the static tangent, the contact frequency 1.12 x.
 inline constexpr double kContactOverload = 2.0;
 
+/// rk4's reach on the negative real axis: the real root of x^3 - 4x^2 + 12x - 24 = 0 (|R(-x)| = 1).
+inline constexpr double kRk4RealAxis = 2.785293563405282;
+
 /// |R(z)| of rk4's stability polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 double rk4_amplification(std::complex<double> z);
 
@@ -44,6 +49,19 @@ double rk4_amplification(std::complex<double> z);
 /// lambda = 0. A real part > 0 (an eigenvalue of an unstable linearisation, or rounding on an undamped mode) is
 /// taken as 0: the integrator cannot be blamed for the growth of the exact solution.
 double rk4_stable_step(std::complex<double> lambda);
+
+/// The switching bound of one support point's interface node (a USP with c_u > 0 on ballast that can lift,
+/// contact/support.hpp): the largest rk4 step [s] at which the node's own law, with the sleeper held pressed
+/// (z_s > g), relaxes to its closed equilibrium from every start, open ones (the node above the gap) included.
+/// Each branch alone is linear and stable up to 2.785 / rate (closed (k_u + k_b)/(c_u + c_b), open k_u/c_u), but
+/// rk4's inner stages overshoot a relaxation once h rate > 1.3 (the fourth stage's 1 + z + z^2/2 + z^3/4 changes
+/// sign), so they straddle the lift-off; above the bound the step map has a second, spurious fixed point with the
+/// node held open (no ballast force) and the USP compressed. The bound is found by bisection on that scalar map
+/// (41 starts from 3 (z* - g) above the gap to near z*, 400 steps each): h (k_u + k_b)/(c_u + c_b) = 1.77 for the
+/// bridge stack of cases/transition.toml (ku 100, kb 900 kN/mm, cu 10, cb 60 kNs/m), 2.78 (the region itself)
+/// on undamped ballast. +inf without a node state, for bilateral ballast, or where the region's limit of the
+/// stiffer branch comes first.
+double rk4_switching_step(const contact::SupportPoint& p);
 
 /// One Ritz value of the Jacobian and the largest rk4 step it allows.
 struct RitzValue {
@@ -64,10 +82,13 @@ struct StabilityEstimate {
   std::string block;       ///< the block holding most of its Ritz vector ("" when a local estimate sets h_max)
   std::string element;     ///< the local estimate nearest |lambda| (e.g. "railpad damper on the rail")
   std::string source;      ///< both, in words, for messages
+  std::string linear_source;  ///< what sets h_linear, in words (= source unless the switching bound sets h_max)
   double omega_max = 0;    ///< highest modal frequency of the substructures [rad/s]
   double h_rho = 0, h_omega = 0;  ///< the case's step times rho and omega_max
   double h_region = 0;     ///< the largest h inside rk4's region for every Ritz value [s]
-  double h_max = 0;        ///< the largest stable rk4 step [s], kStepMargin x h_region (what "auto" starts from)
+  double h_max = 0;        ///< the largest accepted rk4 step [s]: min(h_linear, h_switch)
+  double h_linear = 0;     ///< kStepMargin x h_region (the local estimate's limit where Arnoldi fails) [s]
+  double h_switch = std::numeric_limits<double>::infinity();  ///< min rk4_switching_step over the bed points [s]
   std::vector<RitzValue> ritz;     ///< the converged Ritz values, largest magnitude first
   std::vector<LocalRate> local;    ///< every local estimate
   int products = 0;        ///< Jacobian-vector products (right-hand-side calls) spent

@@ -1,7 +1,11 @@
 #pragma once
 // The rk4 step of a run (docs/model.md §3 "Integration", docs/case-format.md "Step"): a fixed simulation.time_step, or
-// "auto" (the default): h_auto = min(0.8 h_stable, h_acc).
-//   h_stable  estimate_stability(...).h_max, the largest step inside rk4's stability region (stability.hpp);
+// "auto" (the default): h_auto = min(0.8 h_stable, h_switch, h_acc).
+//   h_stable  estimate_stability(...).h_linear, 0.95 x the largest step inside rk4's stability region at the
+//             linearisation's eigenvalues (stability.hpp);
+//   h_switch  estimate_stability(...).h_switch, the switching bound of interface nodes on ballast that can lift
+//             (rk4_switching_step, stability.hpp): itself a threshold of the node's law, found by bisection, and
+//             below the measured limit (VALIDATION.md "rk4 step limit"), so it takes no 0.8;
 //   h_acc     1 / (20 f_max): at least kStepsPerPeriod steps per period of the highest frequency f_max that the
 //             run's excitation or outputs contain, the largest of
 //             - v / l of the shortest wavelength l of an irregularity (a cosine dip's length; a profile's
@@ -40,8 +44,9 @@ struct StepTerm {
 struct StepChoice {
   double h = 0.0;           ///< the step the run takes [s]
   bool automatic = false;   ///< time_step = "auto"
-  double h_stable = 0.0;    ///< kStableFraction x estimate_stability().h_max [s] (infinite without a bound)
+  double h_stable = 0.0;    ///< kStableFraction x estimate_stability().h_linear [s] (infinite without a bound)
   double h_acc = 0.0;       ///< 1 / (kStepsPerPeriod f_max) [s] (infinite without a frequency)
+  double h_switch = 0.0;    ///< estimate_stability().h_switch [s] (infinite without interface nodes that can open)
   std::string source;       ///< what set h: "fixed", "stability (...)" or the highest frequency's term
   std::vector<StepTerm> terms;  ///< every frequency considered, in the order above
   /// The stability estimate h_stable came from, with h_rho and h_omega at h (a dynamic run only): `check` prints
