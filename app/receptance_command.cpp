@@ -111,13 +111,16 @@ int cmd_receptance(const Options& o) {
   if (!o.output.empty()) {
     core::H5Writer w(core::writing_path(o.output));
     core::write_case_header(w, c);
-    w.write("/receptance/frequency", f, "Hz");
+    // Both axes of /receptance/point are dimension scales in /receptance (docs/outputs.md "Receptance files").
+    w.define_coordinate("frequency", f, "Hz", "excitation frequency");
+    w.define_coordinate("part", std::vector<std::string>{"real", "imaginary"},
+                        "real and imaginary part of the receptance");
     std::vector<double> point(2 * f.size());
     for (std::size_t k = 0; k < f.size(); ++k) {
       point[2 * k] = hv[k].real();
       point[2 * k + 1] = hv[k].imag();
     }
-    w.write("/receptance/point", point, {static_cast<hsize_t>(f.size()), 2}, "m/N");
+    w.write("/receptance/point", point, {static_cast<hsize_t>(f.size()), 2}, "m/N", {"frequency", "part"});
     w.set_attribute("/receptance/point", "columns", std::vector<std::string>{"real", "imaginary"});
     w.set_attribute("/receptance", "x", x);
     w.set_attribute("/receptance", "x_units", "m");

@@ -506,6 +506,15 @@ void H5Writer::define_coordinate(const std::string& dim, const std::vector<std::
   c.meaning = meaning;
 }
 
+void H5Writer::define_coordinate(const std::string& dim, const std::vector<double>& values, const std::string& units,
+                                 const std::string& meaning) {
+  Coordinate& c = coordinates_[dim];
+  c.kind = Coordinate::Kind::values;
+  c.values = values;
+  c.units = units;
+  c.meaning = meaning;
+}
+
 void H5Writer::define_auxiliary(const std::string& dim, const std::string& name, const std::vector<double>& values,
                                 const std::string& units, const std::string& meaning) {
   const auto it = coordinates_.find(dim);
@@ -578,6 +587,10 @@ std::string H5Writer::ensure_scale(const std::string& group, const std::string& 
       write_fixed(file_, path_, path, H5T_STD_I64LE, H5T_NATIVE_INT64, {coordinate->labels.size()},
                   coordinate->labels.data());
       write_units(file_, path_, path, "1");
+    } else if (coordinate->kind == Coordinate::Kind::values) {
+      write_fixed(file_, path_, path, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {coordinate->values.size()},
+                  coordinate->values.data());
+      write_units(file_, path_, path, coordinate->units);
     } else {
       Handle type = variable_string_type();
       std::vector<const char*> texts;

@@ -168,6 +168,14 @@ if kind in ("run", "static"):
             problem(f"/vehicle/rotation_dof = {veh['rotation_dof'].values}")
         if len(names) != len(set(names)):
             problem(f"vehicle coordinates named twice: {names}")
+elif kind == "receptance":
+    r = opened.get("/receptance")
+    if r is None or tuple(r["point"].dims) != ("frequency", "part"):
+        problem(f"/receptance/point: dims {None if r is None else r['point'].dims}, expected (frequency, part)")
+    elif [text(x) for x in r["part"].values] != ["real", "imaginary"] or r["frequency"].attrs.get("units") != "Hz":
+        problem(f"/receptance: part = {list(r['part'].values)}, frequency units {r['frequency'].attrs.get('units')}")
+    elif not (np.diff(r["frequency"].values) > 0).all():
+        problem("/receptance/frequency is not increasing")
 elif kind == "summary":
     want = {"/summary/max_force": ("case", "wheelset", "rail"), "/summary/max_pad_force": ("case",),
             "/summary/status": ("case",), "/summary/simulation.speed": ("case",)}

@@ -91,6 +91,9 @@ class H5Writer {
                          const std::string& meaning);
   /// String labels (rail "left", "right"; dof names).
   void define_coordinate(const std::string& dim, const std::vector<std::string>& names, const std::string& meaning);
+  /// Real values with units (the frequencies of a receptance, in Hz).
+  void define_coordinate(const std::string& dim, const std::vector<double>& values, const std::string& units,
+                         const std::string& meaning);
   /// A non-index coordinate `name` over `dim` (e.g. `x` [m] of `sleeper`), written beside every dataset that uses
   /// `dim` and named in its `coordinates` attribute.
   void define_auxiliary(const std::string& dim, const std::string& name, const std::vector<double>& values,
@@ -150,9 +153,11 @@ class H5Writer {
   };
 
   struct Coordinate {
-    enum class Kind { labels, names } kind = Kind::labels;
+    enum class Kind { labels, names, values } kind = Kind::labels;
     std::vector<std::int64_t> labels;
     std::vector<std::string> names;
+    std::vector<double> values;
+    std::string units;  ///< of values
     std::string meaning;
     struct Auxiliary {
       std::string name, units, meaning;
