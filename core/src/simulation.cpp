@@ -18,6 +18,7 @@
 #include "trackdyn/core/error.hpp"
 #include "trackdyn/core/filter.hpp"
 #include "trackdyn/core/h5_writer.hpp"
+#include "trackdyn/core/labels.hpp"
 #include "trackdyn/core/hermite.hpp"
 #include "trackdyn/core/scratch.hpp"
 #include "trackdyn/core/stability.hpp"
@@ -430,20 +431,17 @@ std::unique_ptr<H5Writer> open_output(const Case& c, const Model& m, const Model
     h5->define_record("time", "s", "sample k at t = k / output_rate");
   else
     h5->define_record("position", "m", "x of the leading wheelset at each load position");
-  auto labels = [](std::size_t n) {
-    std::vector<std::int64_t> v(n);
-    for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<std::int64_t>(i) + 1;
-    return v;
-  };
-  h5->define_coordinate("wheelset", labels(static_cast<std::size_t>(nw)), "wheelset label, 1 = leading");
+  h5->define_coordinate("wheelset", labels_from_one(static_cast<std::size_t>(nw)),
+                        "wheelset label, 1 = leading");
   std::vector<double> offsets;
   for (int k = 0; k < nw; ++k) offsets.push_back(-m.vehicle->wheelset_x(k));
   if (nw > 0)
     h5->define_auxiliary("wheelset", "wheelset_offset", offsets, "m",
                          "distance of each wheelset behind the leading one");
-  h5->define_coordinate("rail", std::vector<std::string>{"left", "right"},
+  h5->define_coordinate("rail", rail_names(),
                         "rail, seen in the direction of travel (position 0 = left)");
-  h5->define_coordinate("sleeper", labels(static_cast<std::size_t>(ns)), "sleeper label, 1 = first (smallest x)");
+  h5->define_coordinate("sleeper", labels_from_one(static_cast<std::size_t>(ns)),
+                        "sleeper label, 1 = first (smallest x)");
   h5->define_auxiliary("sleeper", "x", info.sleeper_x, "m", "sleeper position");
   h5->define_coordinate("bound", std::vector<std::string>{"start", "end"}, "the two ends of an interval");
   std::vector<double> fr(static_cast<std::size_t>(m.rail.size()));
@@ -451,8 +449,8 @@ std::unique_ptr<H5Writer> open_output(const Case& c, const Model& m, const Model
   std::vector<double> fs;
   for (const SleeperType& t : m.sleeper_types)
     for (int n = 0; n < t.size(); ++n) fs.push_back(std::sqrt(t.coeff.omega2[n]) / (2 * M_PI));
-  h5->define_coordinate("rail_mode", labels(fr.size()), "rail mode label, 1 = lowest");
-  h5->define_coordinate("sleeper_mode", labels(fs.size()),
+  h5->define_coordinate("rail_mode", labels_from_one(fr.size()), "rail mode label, 1 = lowest");
+  h5->define_coordinate("sleeper_mode", labels_from_one(fs.size()),
                         "sleeper mode label: each sleeper type's modes in turn");
   if (dynamic) h5->add_coordinates("/", {"time"});
   else h5->add_coordinates("/track", {"position"});  // /track/stiffness, written after the last position

@@ -259,14 +259,10 @@ void write_sweep_summary(const std::string& dir, const std::string& case_path, c
     const hsize_t nw = static_cast<hsize_t>(t.wheelsets);
     // Dimensions and coordinates (docs/outputs.md): case 1..rows with the case names as its auxiliary coordinate
     // `name`, wheelset 1..nw (1 = leading), rail "left", "right".
-    auto labels = [](std::size_t n) {
-      std::vector<std::int64_t> v(n);
-      for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<std::int64_t>(i) + 1;
-      return v;
-    };
-    h5.define_coordinate("case", labels(t.rows), "case label: the sweep's cases in the order they run, from 1");
-    h5.define_coordinate("wheelset", labels(t.wheelsets), "wheelset label, 1 = leading");
-    h5.define_coordinate("rail", std::vector<std::string>{"left", "right"},
+    h5.define_coordinate("case", labels_from_one(t.rows),
+                         "case label: the sweep's cases in the order they run, from 1");
+    h5.define_coordinate("wheelset", labels_from_one(t.wheelsets), "wheelset label, 1 = leading");
+    h5.define_coordinate("rail", rail_names(),
                          "rail, seen in the direction of travel (position 0 = left)");
     for (const SummaryColumn& c : t.columns) {
       const std::string path = "/summary/" + c.name;

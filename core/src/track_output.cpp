@@ -1,5 +1,7 @@
 #include "track_output.hpp"
 
+#include "trackdyn/core/labels.hpp"
+
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -9,12 +11,6 @@ namespace trackdyn::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::vector<std::int64_t> labels(std::size_t n) {
-  std::vector<std::int64_t> v(n);
-  for (std::size_t i = 0; i < n; ++i) v[i] = static_cast<std::int64_t>(i) + 1;
-  return v;
-}
 
 void write_labels(H5Writer& h5, const std::string& path, const std::vector<std::int64_t>& v, const Dims& dims,
                   const std::string& note) {
@@ -43,7 +39,7 @@ void write_track_description(H5Writer& h5, const Case& c, const std::vector<doub
     count.push_back(s.sleepers);
     first = last + 1;
   }
-  h5.define_coordinate("section", labels(nsec), "section label, 1 = first [[section]] (smallest x)");
+  h5.define_coordinate("section", labels_from_one(nsec), "section label, 1 = first [[section]] (smallest x)");
   h5.define_auxiliary("section", "section_name", names, "the section's name ([[section]] name)");
   h5.define_auxiliary("section", "start", start, "m", "x of the section's first sleeper");
   h5.define_auxiliary("section", "end", end, "m", "x of the section's last sleeper");
@@ -98,7 +94,7 @@ void write_track_description(H5Writer& h5, const Case& c, const std::vector<doub
   h5.set_attribute("/track/gap", "meaning",
                    "the void's gap under the sleeper as the case gives it (see void_gap_reference); 0: no void");
   if (!c.voids.empty()) {
-    h5.define_coordinate("void", labels(c.voids.size()), "void label, 1 = first [[void]]");
+    h5.define_coordinate("void", labels_from_one(c.voids.size()), "void label, 1 = first [[void]]");
     write_labels(h5, "/track/void_first_sleeper", first_sleeper, {"void"}, "a sleeper label (1-based)");
     write_labels(h5, "/track/void_last_sleeper", last_sleeper, {"void"}, "a sleeper label (1-based)");
     h5.write("/track/void_gap_from", gap_from, "m", {"void"});
